@@ -27,7 +27,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from .airfoil import require_symmetric_linear_lift
-from .blade_element import blade_moments
 from .descent import DEFAULT_MODEL, get_induced_velocity_model, induced_velocity_ratio, solve_net_inflow
 from .errors import ConvergenceError, NoSolutionError, OutsideValidityError, offending_indices, require
 from .momentum import hover_induced_velocity
@@ -262,7 +261,7 @@ def vertical_autorotation(
         raise OutsideValidityError(f"at most {MAX_POINTS} collectives per call", parameter="collective")
     require_symmetric_linear_lift(rotor.airfoil, "uniform-inflow autorotation")
     a = rotor.airfoil.lift_curve_slope
-    k = blade_moments(rotor)
+    k = rotor.moments
     k1 = 0.5 * a * (theta * k.s2 + k.t2)
     k2 = 0.5 * a * k.s1
 

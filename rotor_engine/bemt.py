@@ -49,9 +49,6 @@ MAX_COLLECTIVE = float(np.radians(30.0))
 TRIM_PROBE = float(np.radians(2.0))
 #: Smallest number of spanwise stations accepted [-].
 MIN_STATIONS = 4
-# 32-point Gauss–Legendre rule on [0, 1], the one Rotor.solidity uses, built once (building costs ~0.5 ms)
-_GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(32)
-_GAUSS_X, _GAUSS_W = 0.5 * (_GAUSS_NODES + 1.0), 0.5 * _GAUSS_WEIGHTS
 
 
 class _Work:
@@ -327,8 +324,7 @@ def _setup(rotor, omega, air_density, stations, spacing, tip_loss, root_loss, to
         max_iterations=int(max_iterations),
         closed_form=_uses_linear_lift(rotor.airfoil),
         tip_loss_name=tip_loss + (" + root" if root_loss else ""),
-        # thrust-weighted σ = 3∫σ(x)x² dx, as Rotor.solidity
-        solidity=float(3.0 * np.sum(_GAUSS_W * rotor.local_solidity(_GAUSS_X) * _GAUSS_X**2)),
+        solidity=rotor.solidity,  # thrust-weighted σ = 3∫σ(x)x² dx
     )
 
 

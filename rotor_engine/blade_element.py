@@ -13,15 +13,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import NamedTuple
 
 import numpy as np
 
 from .airfoil import section_drag_coefficient, zero_lift_angle
 from .errors import ConvergenceError, OutsideValidityError, RotorEngineError, require
-from .rotor import Rotor
-
-_GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(16)
+from .operating import broadcast
+from .rotor import BladeMoments, Rotor, blade_moments
 
 #: Tip-loss models of uniform-inflow BET: name → (effective radius B(C_T, b), description).
 TIP_LOSS_MODELS: dict[str, tuple[Callable[[np.ndarray, int], np.ndarray], str]] = {
@@ -33,17 +31,9 @@ TIP_LOSS_MODELS: dict[str, tuple[Callable[[np.ndarray, int], np.ndarray], str]] 
 }
 #: Largest collective magnitude the small-angle theory is trusted with [rad] (45°).
 MAX_COLLECTIVE = float(np.radians(45.0))
-#: Fixed-point tolerance on C_T when the tip-loss factor depends on C_T [-].
-TIP_LOSS_TOLERANCE = 1e-13
+#: Relative tolerance on C_T when the tip-loss factor depends on C_T [-].
+TIP_LOSS_TOLERANCE = 1e-12
 TIP_LOSS_MAX_ITERATIONS = 100
-
-
-def span_integral(integrand, lower, upper):
-    """∫ integrand(x) dx from ``lower`` to ``upper`` by 16-point Gauss–Legendre, broadcast over bounds."""
-    lower, upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
-    half = 0.5 * (upper - lower)
-    x = lower[..., None] + half[..., None] * (_GAUSS_NODES + 1.0)
-    return half * np.sum(_GAUSS_WEIGHTS * integrand(x), axis=-1)
 
 
 @dataclass(frozen=True)
@@ -85,28 +75,6 @@ def _momentum_inflow(ct, lam_c):
     return 0.5 * lam_c + np.sqrt(0.25 * lam_c**2 + 0.5 * ct)
 
 
-class BladeMoments(NamedTuple):
-    """Spanwise moments of the local solidity over [x0, upper]: ∫σx, ∫σx², ∫σ(twist − twist(0.75))x², ∫σx³."""
-
-    s1: np.ndarray
-    s2: np.ndarray
-    t2: np.ndarray
-    s3: np.ndarray
-
-
-def blade_moments(rotor: Rotor, upper=1.0) -> BladeMoments:
-    """All the closed-form BET's spanwise integrals over [x0, upper] in one 16-point Gauss–Legendre pass
-    (exact for linear chord and twist); ``upper`` [-] broadcasts (Betz's B per operating point)."""
-    upper = np.asarray(upper, dtype=float)
-    half = 0.5 * (upper - rotor.root_cutout)
-    x = rotor.root_cutout + half[..., None] * (_GAUSS_NODES + 1.0)
-    weighted = half[..., None] * _GAUSS_WEIGHTS * rotor.local_solidity(x)
-    x2 = x * x
-    twist = rotor.twist(x) - rotor.twist(0.75)
-    return BladeMoments((weighted * x).sum(-1), (weighted * x2).sum(-1), (weighted * twist * x2).sum(-1),
-                    (weighted * x2 * x).sum(-1))
-
-
 def _thrust_coefficient(rotor, collective, lam_c, k: BladeMoments):
     """C_T and λ from collective: (a/2)∫σ(θx² − λx)dx = 2λ(λ − λ_c), Eq. (2.2.23) with twist, x0, B."""
     a = rotor.airfoil.lift_curve_slope
@@ -124,20 +92,35 @@ def _collective_from_ct(rotor, ct, lam, k: BladeMoments):
 
 
 def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: BladeMoments):
-    """C_T, λ, B and the iteration count; with tip loss, B(C_T) is iterated to TIP_LOSS_TOLERANCE."""
+    """C_T, λ, B and the iteration count; with tip loss, C_T = C_T(B(C_T)) is solved to TIP_LOSS_TOLERANCE.
+
+    F(c) = C_T(B(c)) − c falls with c (a larger C_T shortens B), from F(0) = C_T(B = 1) > 0 to
+    F(C_T(B = 1)) ≤ 0, so the root is bracketed; Illinois regula falsi finds it. (Plain fixed-point iteration
+    can oscillate for ever at small C_T, where dB/dC_T = −1/(b√(2C_T)) is unbounded.) Points with
+    C_T(B = 1) ≤ 0 keep it and B = 1; the caller refuses them.
+    """
     ct, lam = _thrust_coefficient(rotor, collective, lam_c, whole_blade)
-    tip = np.ones_like(ct)
     if tip_model is TIP_LOSS_MODELS["none"][0]:
-        return ct, lam, tip, 0
+        return ct, lam, np.ones_like(ct), 0
+
+    def residual(c):
+        tip = tip_model(c, rotor.blade_count)
+        ct_tip, lam_tip = _thrust_coefficient(rotor, collective, lam_c, blade_moments(rotor, tip))
+        return ct_tip - c, tip, lam_tip
+
+    a, b = np.zeros_like(ct), np.maximum(ct, 0.0)
+    fa, (fb, tip, lam) = b, residual(b)
     for iteration in range(1, TIP_LOSS_MAX_ITERATIONS + 1):
-        tip = tip_model(ct, rotor.blade_count)
-        ct_new, lam = _thrust_coefficient(rotor, collective, lam_c, blade_moments(rotor, tip))
-        residual = float(np.max(np.abs(ct_new - ct), initial=0.0))
-        ct = ct_new
-        if residual < TIP_LOSS_TOLERANCE:
-            return ct, lam, tip, iteration
+        if np.all((np.abs(b - a) <= TIP_LOSS_TOLERANCE * np.abs(b)) | (fb == 0.0)):
+            return b + fb, lam, tip, iteration  # the thrust of the blade with tip loss B(b)
+        c = b - fb * (b - a) / np.where(fb == fa, 1.0, fb - fa)
+        fc, tip, lam = residual(c)
+        crossed = fc * fb < 0.0
+        a, fa = np.where(crossed, b, a), np.where(crossed, fb, 0.5 * fa)  # Illinois: halve the retained end
+        b, fb = c, fc
+    residual_ct = float(np.max(np.abs(fb), initial=0.0))
     raise ConvergenceError(
-        "tip-loss iteration did not converge", iterations=TIP_LOSS_MAX_ITERATIONS, residual=residual
+        "tip-loss iteration did not converge", iterations=TIP_LOSS_MAX_ITERATIONS, residual=residual_ct
     )
 
 
@@ -191,10 +174,10 @@ def uniform_inflow_bet(
     require(climb_rate >= 0, OutsideValidityError, "uniform BET here covers hover and climb (climb_rate >= 0)",
             parameter="climb_rate")
     tip_model = TIP_LOSS_MODELS[tip_loss][0]
-    whole_blade = blade_moments(rotor, 1.0)
+    whole_blade = rotor.moments
     iterations = 0
     if collective is not None:
-        collective, lam_c = np.broadcast_arrays(np.asarray(collective, dtype=float), climb_rate / tip_speed)
+        collective, lam_c = broadcast(collective, climb_rate / tip_speed)
         ct, lam, tip, iterations = _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade)
         require(ct > 0, OutsideValidityError,
                 "collective gives no positive thrust with inflow through the disk (C_T <= 0): outside the "
@@ -204,7 +187,7 @@ def uniform_inflow_bet(
         ct = given / dynamic if thrust is not None else given
         name = "thrust" if thrust is not None else "thrust_coefficient"
         require(ct > 0, OutsideValidityError, "thrust must be positive", parameter=name)
-        ct, lam_c = np.broadcast_arrays(ct, climb_rate / tip_speed)
+        ct, lam_c = broadcast(ct, climb_rate / tip_speed)
         lam = _momentum_inflow(ct, lam_c)
         tip = tip_model(ct, rotor.blade_count)
         thrusting = whole_blade if tip_loss == "none" else blade_moments(rotor, tip)

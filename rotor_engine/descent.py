@@ -34,10 +34,10 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .airfoil import require_symmetric_linear_lift
-from .blade_element import BladeMoments, blade_moments, mean_stall_warnings
+from .blade_element import mean_stall_warnings
 from .errors import ConvergenceError, NoSolutionError, OutsideValidityError, RotorEngineError, require
 from .momentum import MomentumResult, climb_induced_velocity_ratio, disk_performance, hover_induced_velocity
-from .rotor import Rotor
+from .rotor import BladeMoments, Rotor
 
 #: Climb ratio x = V_c/v_h at and below which windmill-brake momentum holds, Eq. (2.5.50) [-].
 WINDMILL_BRAKE_LIMIT = -2.0
@@ -937,7 +937,7 @@ def descent_bet(
     require(np.isfinite(collective) & np.isfinite(climb_rate), OutsideValidityError,
             "collective and climb rate must be finite", parameter="collective")
     a = rotor.airfoil.lift_curve_slope
-    k = blade_moments(rotor)
+    k = rotor.moments
     lam_c = climb_rate / tip_speed
     k1 = 0.5 * a * (collective * k.s2 + k.t2)
     k2 = 0.5 * a * k.s1
@@ -1086,7 +1086,7 @@ def vertical_envelope(
     climb_rates = np.asarray(climb_rates, dtype=float)
     require(np.isfinite(climb_rates), OutsideValidityError, "climb rates must be finite", parameter="climb_rates")
     a = rotor.airfoil.lift_curve_slope
-    k = blade_moments(rotor)
+    k = rotor.moments
     ct = weight / dynamic  # C_T definition
     v_h = float(hover_induced_velocity(weight, rotor.disk_area, air_density))  # Eq. (1.1.8)
     curve = induced_velocity_ratio(climb_rates / v_h, model)
@@ -1245,7 +1245,7 @@ def partial_power_descent(
     if np.ndim(value) != 0 or not np.isfinite(value):
         raise OutsideValidityError(f"{name} must be one finite number", parameter=name)
     cq = float(value) / power_scale if power is not None else float(value)
-    k = blade_moments(rotor)
+    k = rotor.moments
     ct = float(weight) / dynamic
     mean_alpha, cd0, cq0 = (float(v) for v in _profile(rotor, k, ct))
     lam = (cq - cq0) / ct  # Eq. (2.6.58) signed

@@ -58,6 +58,10 @@ def offending_indices(mask: np.ndarray, limit: int = 10) -> list[int]:
 
 def require(condition: np.ndarray | bool, error: type[RotorEngineError], message: str, **kwargs) -> None:
     """Raise ``error`` naming the offending points unless ``condition`` holds everywhere."""
+    if isinstance(condition, bool | np.bool_):  # a single operating point
+        if not condition:
+            raise error(message, **kwargs)
+        return
     condition = np.asarray(condition)
     if not condition.all():
         bad = offending_indices(~condition)

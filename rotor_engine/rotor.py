@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 import numpy as np
 
@@ -21,6 +21,8 @@ from .errors import OutsideValidityError
 #: Reference station of the collective pitch and of the reference chord [-].
 REFERENCE_STATION = 0.75
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(32)
+#: 16-point rule of the blade moments (exact for the polynomial integrands of linear chord and twist).
+_MOMENT_NODES, _MOMENT_WEIGHTS = np.polynomial.legendre.leggauss(16)
 
 
 class SpanwiseDistribution(Protocol):
@@ -128,6 +130,34 @@ class Rotor:
         x = 0.5 * (_GAUSS_NODES + 1.0)
         return float(3.0 * np.sum(0.5 * _GAUSS_WEIGHTS * self.local_solidity(x) * x**2))
 
+    @cached_property
+    def moments(self) -> BladeMoments:
+        """The whole blade's solidity moments over [x0, 1] (see :func:`blade_moments`), computed once."""
+        return blade_moments(self)
+
     def pitch(self, collective, x):
         """Blade pitch θ(x) [rad] for a collective (pitch at 0.75R) [rad]; broadcasts collective against x."""
         return np.asarray(collective, dtype=float) + self.twist(x) - self.twist(REFERENCE_STATION)
+
+
+class BladeMoments(NamedTuple):
+    """Spanwise moments of the local solidity over [x0, upper]: ∫σx, ∫σx², ∫σ(twist − twist(0.75))x², ∫σx³."""
+
+    s1: np.ndarray
+    s2: np.ndarray
+    t2: np.ndarray
+    s3: np.ndarray
+
+
+def blade_moments(rotor: Rotor, upper=1.0) -> BladeMoments:
+    """All the closed-form BET's spanwise integrals over [x0, upper] in one 16-point Gauss–Legendre pass
+    (exact for linear chord and twist); ``upper`` [-] broadcasts (Betz's B per operating point).
+    ``rotor.moments`` holds the whole-blade ones (upper = 1), computed once per rotor."""
+    upper = np.asarray(upper, dtype=float)
+    half = 0.5 * (upper - rotor.root_cutout)
+    x = rotor.root_cutout + half[..., None] * (_MOMENT_NODES + 1.0)
+    weighted = half[..., None] * _MOMENT_WEIGHTS * rotor.local_solidity(x)
+    x2 = x * x
+    twist = rotor.twist(x) - rotor.twist(0.75)
+    return BladeMoments((weighted * x).sum(-1), (weighted * x2).sum(-1), (weighted * twist * x2).sum(-1),
+                    (weighted * x2 * x).sum(-1))

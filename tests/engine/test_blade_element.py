@@ -86,6 +86,23 @@ def test_betz_tip_loss_with_root_cutout_section_2_4():
     assert ct < no_loss.thrust_coefficient
 
 
+def test_betz_tip_loss_converges_at_vanishing_thrust():
+    """Just above the zero-thrust collective of a climbing untwisted rotor, θ* = 3λ_c/2 (Eq. 2.1.14 with
+    λ = λ_c), dB/dC_T = −1/(b√(2C_T)) is huge: plain fixed-point iteration on B oscillated without converging
+    there (found by hypothesis). The answer must still satisfy Betz's B and the BET thrust with it."""
+    climb = 3.0
+    lam_c = climb / (OMEGA * RADIUS)
+    # C_T down to ~1e-15: smaller ones are a difference of O(1e-3) terms, below double precision's reach
+    theta = 1.5 * lam_c * (1.0 + np.array([1e-7, 1e-5, 1e-3, 1e-1]))
+    r = uniform_inflow_bet(make_rotor(), OMEGA, RHO, collective=theta, climb_rate=climb, tip_loss="betz")
+    ct, lam, b_eff = r.thrust_coefficient, r.inflow_ratio, r.tip_loss_factor
+    assert np.all(ct > 0)
+    np.testing.assert_allclose(b_eff, 1 - np.sqrt(2 * ct) / BLADES, rtol=0, atol=1e-12)
+    bet = (SIGMA * A / 2) * (theta * b_eff**3 / 3 - lam * b_eff**2 / 2)  # §2.4 with x0 = 0
+    np.testing.assert_allclose(ct, bet, rtol=1e-9, atol=1e-15)
+    np.testing.assert_allclose(ct, 2 * lam * (lam - lam_c), rtol=1e-9, atol=1e-15)  # Eq. (2.3.33)
+
+
 def test_root_cutout_profile_torque():
     r = uniform_inflow_bet(make_rotor(root_cutout=0.2), OMEGA, RHO, collective=np.radians(8.0))
     assert r.profile_power / (RHO * np.pi * RADIUS**2 * (OMEGA * RADIUS) ** 3) == pytest.approx(

@@ -7,7 +7,7 @@ Verification sources and tolerances:
   λ(x) = √((σa/16)² + σaθx/8) − σa/16, evaluated with the design's σ(x) and θ(x): must equal the
   design's uniform λ at every station to 1e-9 (the design's defining property).
 - Blade-element integrals dC_T = (σ/2)C_l x² dx, dC_Q = (σ/2)(φC_l + C_d)x³ dx (§2.5) by independent
-  Gauss quadrature (blade_element.span_integral) of the exact c_t/x and α_opt + λ/x; the momentum
+  Gauss quadrature (scipy.integrate.fixed_quad, 16 points) of the exact c_t/x and α_opt + λ/x; the momentum
   thrust ∫4λ²x dx = 2λ²(1 − x0²), and C_T = 2λ² as x0 → 0 (notes). Tolerance 1e-12 (1e-7 for the limit).
 - Best L/D of C_l = aα, C_d = δ0 + δ1α + δ2α²: α = √(δ0/δ2) by hand (notes' Eq. 2.2.27 polynomial);
   tolerance 1e-7 rad (bounded scalar search).
@@ -21,16 +21,22 @@ Verification sources and tolerances:
 
 import numpy as np
 import pytest
+from scipy.integrate import fixed_quad
 
 from rotor_engine.airfoil import LinearAirfoil
 from rotor_engine.bemt import bemt
-from rotor_engine.blade_element import span_integral, uniform_inflow_bet
+from rotor_engine.blade_element import uniform_inflow_bet
 from rotor_engine.errors import OutsideValidityError, RotorEngineError
 from rotor_engine.optimum_rotor import PITCH_WARNING_ANGLE, best_lift_to_drag_angle, optimum_rotor, rotor_from_design
 from rotor_engine.rotor import Linear, Rotor
 
 B, R, TIP_SPEED, RHO = 4, 8.0, 215.0, 1.225
 A = 5.73  # notes' lift-curve slope [1/rad]
+
+
+def span_integral(integrand, lower, upper):
+    """∫ integrand(x) dx by 16-point Gauss–Legendre (exact for the polynomial integrands here)."""
+    return fixed_quad(integrand, lower, upper, n=16)[0]
 
 
 def design(**kwargs):
