@@ -20,7 +20,7 @@ class AirfoilSpec(ApiModel):
     """Linear section model: C_l = a α, C_d0 = δ0 + δ1 α + δ2 α² (α in rad), notes Eqs. (2.1.4), (2.1.6)."""
 
     lift_curve_slope: quantity(
-        "1/rad", "Lift-curve slope a [1/rad]; the notes use 5.73", example="0.1 1/deg", gt=0, le=10
+        "1/rad", "Lift-curve slope a [1/rad], 0.5 to 10; the notes use 5.73", example="0.1 1/deg", ge=0.5, le=10
     ) = NOTES_LIFT_CURVE_SLOPE
     drag_coefficients: list[Annotated[float, Field(ge=-10, le=10)]] = Field(
         list(NOTES_DRAG_COEFFICIENTS),

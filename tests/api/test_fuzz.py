@@ -147,6 +147,11 @@ FINDINGS = [
                                              "atmosphere": None, "ct": 0.0625, "design_lift_coefficient": 1.0,
                                              "root_cutout": 5e-324}),
     ("POST /v1/design/optimum-hover-rotor", {"blade_count": 1, "radius": 0.01, "tip_chord": 5e-324, "tip_speed": 1.0}),
+    # lift-curve slope 1e-15 /rad: the mean angle of attack 6 C_T/(sigma a) overflows the drag polynomial -> 500;
+    # fixed by bounding the slope (0.5 <= a <= 10 /rad)
+    ("POST /v1/autorotation", {"rotor": {"radius": 0.4, "blade_count": 4, "chord": 0.4, "twist": -2.0,
+                                         "tip_speed": 2.0, "airfoil": {"lift_curve_slope": 1e-15}},
+                               "weight": 0.4, "collective": -2.0}),
 ]
 
 
