@@ -34,6 +34,12 @@ class Settings(BaseSettings):
     large_sweep_points: int = Field(
         256, ge=1, description="Sweeps with more points run in a worker thread, off the event loop."
     )
+    rotor_cache_entries: int = Field(
+        256, ge=0, description="Engine rotors kept for requests that send the same rotor block (0: none)."
+    )
+    rotor_cache_bytes: int = Field(
+        16_777_216, ge=0, description="Most canonical-JSON bytes of the rotor blocks kept in the rotor cache."
+    )
     cors_origins: list[str] = Field(default_factory=list, description="Origins allowed by CORS.")
     log_level: Literal["DEBUG", "INFO", "WARNING", "ERROR"] = "INFO"
     workers: int = Field(1, ge=1, description="Uvicorn worker processes.")

@@ -12,6 +12,7 @@ from rotor_engine.errors import RotorEngineError
 from rotor_engine.rotor import Linear, Rotor, Tabulated, linear_twist, tapered_chord
 
 from .errors import FieldProblem, ProblemError
+from .rotor_cache import RotorCache, rotor_key
 from .schemas.airfoils import C81Airfoil, RefAirfoil, SectionedAirfoilInput, XfoilAirfoil
 from .schemas.common import AirfoilSpec, AtmosphereOut, AtmosphereSpec, RotorSpec, SpanTable
 from .units import UnitSystem, express, units_map
@@ -95,8 +96,11 @@ def _table(table: SpanTable, scale: float = 1.0) -> Tabulated:
     return Tabulated(tuple(table.x), tuple(v * scale for v in table.values))
 
 
-def rotor(spec: RotorSpec, airfoils: dict | None = None) -> Rotor:
-    """Engine rotor from the API rotor block (twist in degrees → radians) and the request's airfoils map."""
+def rotor(spec: RotorSpec, airfoils: dict | None = None, cache: RotorCache | None = None) -> Rotor:
+    """Engine rotor from the API rotor block (twist in degrees → radians) and the request's airfoils map; with
+    ``cache``, the rotor already built from an identical block and airfoils is reused."""
+    if cache is not None:
+        return cache.get(rotor_key(spec, airfoils), lambda: rotor(spec, airfoils))
     chord = _table(spec.chord) if isinstance(spec.chord, SpanTable) else tapered_chord(spec.chord, spec.taper_ratio)
     if isinstance(spec.twist, SpanTable):
         twist: Linear | Tabulated = _table(spec.twist, math.pi / 180.0)
@@ -188,16 +192,16 @@ def fields(result, sweep: bool, mapping: dict[str, tuple[str, float]], squeeze: 
             name: per_point(getattr(result, attribute), sweep, scale, name)
             for name, (attribute, scale) in mapping.items()
         }
-    values = np.array(
-        [
-            np.asarray(getattr(result, attribute), dtype=float).reshape(-1)[0] * scale
-            for attribute, scale in mapping.values()
-        ]
-    )
-    if not np.isfinite(values).all():
-        bad = next(name for name, value in zip(mapping, values, strict=True) if not np.isfinite(value))
+    values = {name: _first(getattr(result, attribute)) * scale for name, (attribute, scale) in mapping.items()}
+    bad = next((name for name, value in values.items() if not math.isfinite(value)), None)
+    if bad is not None:
         per_point(np.nan, False, name=bad)
-    return dict(zip(mapping, values.tolist(), strict=True))
+    return values
+
+
+def _first(value) -> float:
+    """The first element of an engine value (a single point comes as a 0-d or a length-1 array)."""
+    return float(value.flat[0]) if isinstance(value, np.ndarray) else float(value)
 
 
 def nullable(values, sweep: bool, defined):

@@ -135,7 +135,8 @@ def _validation_problems(exc: RequestValidationError) -> tuple[int, list[FieldPr
         loc = tuple(error.get("loc", ("body",)))
         if error.get("type") == "json_invalid":
             status = 400
-            reason = f"{error.get('msg', 'invalid JSON')} at character {loc[-1]}"
+            where = f" at character {loc[-1]}" if isinstance(loc[-1], int) else ""  # pydantic's message has the place
+            reason = f"{error.get('msg', 'invalid JSON')}{where}"
             problems.append(FieldProblem(field="body", reason=reason))
             continue
         field = _field_path(loc)

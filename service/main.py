@@ -8,7 +8,6 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.openapi.utils import get_openapi
-from fastapi.routing import APIRoute
 from fastapi_offline import FastAPIOffline
 from pythonjsonlogger.json import JsonFormatter
 
@@ -17,7 +16,9 @@ from .config import Settings, get_settings
 from .errors import install_handlers
 from .examples import add_to_openapi
 from .middleware import BodyGuardMiddleware, Metrics, RequestContextMiddleware
+from .rotor_cache import RotorCache
 from .routers import airfoils, axial, descent, design, ground_effect, health
+from .routing import operation_id
 
 API_VERSION = "0.1.0"
 DESCRIPTION = """Rotor performance over HTTP: momentum and blade element analyses of rotors in axial flight,
@@ -25,11 +26,6 @@ following P. P. Friedmann's AE 545 notes, *Aeromechanics of Rotary Wing Vehicles
 
 Dimensional values are SI (the unit is in each field's description), angles are in degrees, coefficients
 use disk area and tip speed. Errors are RFC 9457 `application/problem+json` documents naming the field."""
-
-
-def _operation_id(route: APIRoute) -> str:
-    """Stable operation ids: the route function's name (e.g. ``axial_momentum``)."""
-    return route.name
 
 
 def configure_logging(level: str) -> None:
@@ -66,16 +62,18 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         title="Rotor aeromechanics service",
         version=API_VERSION,
         description=DESCRIPTION,
-        generate_unique_id_function=_operation_id,
+        generate_unique_id_function=operation_id,
         lifespan=lifespan,
     )
     app.state.ready = True
     app.state.draining = False
     app.state.metrics = Metrics()
     app.state.settings = settings
+    app.state.rotors = RotorCache(settings.rotor_cache_entries, settings.rotor_cache_bytes)
     install_handlers(app)
     for router in (health.router, axial.router, descent.router, ground_effect.router, design.router, airfoils.router):
-        app.include_router(router)
+        # The routes join the app's own list: FastAPI matches an included router's routes twice per request.
+        app.router.routes.extend(router.routes)
     app.add_middleware(BodyGuardMiddleware, max_body_bytes=settings.max_body_bytes)
     if settings.cors_origins:
         app.add_middleware(

@@ -5,8 +5,8 @@ factory warms it at start-up)."""
 from __future__ import annotations
 
 import re
-from functools import lru_cache
-from typing import Any, Literal
+from functools import cache, lru_cache
+from typing import Any, Literal, get_args
 
 import pint
 from pydantic import BaseModel
@@ -157,20 +157,38 @@ def absolute_temperature(value: Any) -> Any:
 def units_map(model: Any, prefix: str = "") -> dict[str, str]:
     """The SI units map of a response model (the same paths as :func:`express`), without dumping it."""
     units: dict[str, str] = {}
-    for key in type(model).model_fields:
-        if key in SI_ONLY_BLOCKS or key in ("units", "models", "warnings"):
-            continue
+    for key, unit in _unit_plan(type(model)):
         value = getattr(model, key)
         if value is None:
             continue
-        if isinstance(value, BaseModel):
-            units.update(units_map(value, f"{prefix}{key}."))
-        elif isinstance(value, list) and value and isinstance(value[0], BaseModel):
-            for item in value:
+        if unit is not None:
+            units[f"{prefix}{key}"] = unit
+            continue
+        for item in value if isinstance(value, list) else (value,):
+            if isinstance(item, BaseModel):
                 units.update(units_map(item, f"{prefix}{key}."))
-        elif key in OUTPUT_UNITS:
-            units[f"{prefix}{key}"] = OUTPUT_UNITS[key]
     return units
+
+
+@cache
+def _unit_plan(model_class: type[BaseModel]) -> tuple[tuple[str, str | None], ...]:
+    """A response model class's fields that enter its units map, in order: (name, SI unit) for a dimensional
+    field, (name, None) for one that may hold models."""
+    plan = []
+    for key, field in model_class.model_fields.items():
+        if key in SI_ONLY_BLOCKS or key in ("units", "models", "warnings"):
+            continue
+        if _holds_models(field.annotation):
+            plan.append((key, None))
+        elif key in OUTPUT_UNITS:
+            plan.append((key, OUTPUT_UNITS[key]))
+    return tuple(plan)
+
+
+def _holds_models(annotation: Any) -> bool:
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return True
+    return any(_holds_models(argument) for argument in get_args(annotation))
 
 
 def _convert(value: Any, scale: float) -> Any:

@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import math
 
-from fastapi import APIRouter
-
 from .. import convert
-from ..errors import PROBLEM_RESPONSES, ProblemError
+from ..errors import ProblemError
+from ..routing import topic_router
 from ..schemas.airfoils import AirfoilParseRequest, AirfoilParseResponse, AirfoilTableData, GridSummary
 
-router = APIRouter(prefix="/v1/airfoils", tags=["airfoils"], responses=PROBLEM_RESPONSES)
+router = topic_router("airfoils", "/v1/airfoils")
 
 
 @router.post("/parse", response_model=AirfoilParseResponse, summary="Parse a C81 file or XFOIL polars")

@@ -5,15 +5,18 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from fastapi import APIRouter, Query, Request
+from fastapi import Query, Request
 
 from rotor_engine import bemt, bemt_descent, blade_element, climb, descent, momentum
 from rotor_engine.errors import RotorEngineError
+from rotor_engine.rotor import Rotor
 
 from .. import convert
 from ..config import settings_of
-from ..errors import PROBLEM_RESPONSES, ProblemError
+from ..errors import ProblemError
 from ..execution import compute, point_count
+from ..rotor_cache import rotors_of
+from ..routing import topic_router
 from ..schemas.axial import (
     BemtDistribution,
     BemtRequest,
@@ -29,7 +32,7 @@ from ..schemas.common import is_sweep
 from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
 
 UNITS = Query("si", description=UNITS_QUERY_DESCRIPTION)
-router = APIRouter(prefix="/v1/axial", tags=["axial flight"], responses=PROBLEM_RESPONSES)
+router = topic_router("axial flight", "/v1/axial")
 
 _MOMENTUM_FIELDS = {
     name: (name, 1.0)
@@ -144,7 +147,7 @@ async def axial_blade_element(
     operating = {"collective": body.collective, "thrust": body.thrust, "ct": body.ct, "climb_rate": body.climb_rate}
     convert.check_sweep(settings.max_sweep_points, **operating)
     air = convert.air_state(body.atmosphere)
-    rotor = convert.rotor(body.rotor, body.airfoils)
+    rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
     omega = convert.omega(body.rotor)
     result = await compute(
         settings,
@@ -243,7 +246,7 @@ async def axial_climb(body: ClimbRequest, request: Request, units: UnitSystem = 
             units,
         )
     if body.rotor is not None:
-        rotor = convert.rotor(body.rotor, body.airfoils)
+        rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
         result = await compute(
             settings,
             points,
@@ -345,12 +348,12 @@ async def axial_bemt(body: BemtRequest, request: Request, units: UnitSystem = UN
             "stations x operating points with the distribution returned (set it false for totals only)",
         )
     # the whole answer, JSON-ready, is built off the event loop for large sweeps
-    return await compute(settings, points, _bemt_answer, body, is_sweep(*operating.values()), units)
+    rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
+    return await compute(settings, points, _bemt_answer, body, rotor, is_sweep(*operating.values()), units)
 
 
-def _bemt_answer(body: BemtRequest, sweep: bool, units: UnitSystem) -> dict:
+def _bemt_answer(body: BemtRequest, rotor: Rotor, sweep: bool, units: UnitSystem) -> dict:
     air = convert.air_state(body.atmosphere)
-    rotor = convert.rotor(body.rotor, body.airfoils)
     omega = convert.omega(body.rotor)
     descending = bool(np.any(np.asarray(body.climb_rate) < 0))
     options = {

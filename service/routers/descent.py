@@ -3,14 +3,16 @@
 from __future__ import annotations
 
 import numpy as np
-from fastapi import APIRouter, Query, Request
+from fastapi import Query, Request
 
 from rotor_engine import autorotation, bemt_descent, descent
+from rotor_engine.rotor import Rotor
 
 from .. import convert
 from ..config import settings_of
-from ..errors import PROBLEM_RESPONSES
 from ..execution import compute, point_count
+from ..rotor_cache import rotors_of
+from ..routing import topic_router
 from ..schemas.common import MAX_TIP_SPEED, is_sweep
 from ..schemas.descent import (
     AutorotationDistribution,
@@ -26,7 +28,7 @@ from ..schemas.descent import (
 from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
 
 UNITS = Query("si", description=UNITS_QUERY_DESCRIPTION)
-router = APIRouter(tags=["descent and autorotation"], responses=PROBLEM_RESPONSES)
+router = topic_router("descent and autorotation")
 _DEG = convert.DEGREES
 ENVELOPE_DEFAULT = (-4.0, 3.0, 201)  # x = V_c/v_h from, to, points
 
@@ -63,11 +65,13 @@ async def induced_velocity_curve(
 @router.post(
     "/v1/descent/partial-power", response_model=PartialPowerResponse, summary="Descent rate(s) at partial power"
 )
-async def partial_power_descent(body: PartialPowerRequest, units: UnitSystem = UNITS) -> PartialPowerResponse:
+async def partial_power_descent(
+    body: PartialPowerRequest, request: Request, units: UnitSystem = UNITS
+) -> PartialPowerResponse:
     """Every steady descent rate for a power (or C_Q) and weight, with its flight state (notes §2.6.1)."""
     air = convert.air_state(body.atmosphere)
     result = descent.partial_power_descent(
-        convert.rotor(body.rotor, body.airfoils),
+        convert.rotor(body.rotor, body.airfoils, rotors_of(request)),
         convert.omega(body.rotor),
         air.density,
         body.weight,
@@ -141,7 +145,8 @@ async def vertical_autorotation(
     settings = settings_of(request)
     convert.check_sweep(min(settings.max_sweep_points, autorotation.MAX_POINTS), collective=body.collective)
     air = convert.air_state(body.atmosphere)
-    result = await compute(settings, point_count(body.collective), _autorotate, body, air.density)
+    rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
+    result = await compute(settings, point_count(body.collective), _autorotate, body, rotor, air.density)
     sweep = is_sweep(body.collective)
     distribution = None
     if body.method == "bemt":
@@ -188,8 +193,7 @@ _AUTOROTATION_STATIONS = {
 }
 
 
-def _autorotate(body: AutorotationRequest, air_density: float):
-    rotor = convert.rotor(body.rotor, body.airfoils)
+def _autorotate(body: AutorotationRequest, rotor: Rotor, air_density: float):
     collective = convert.radians(body.collective)
     if body.method == "bemt":
         return bemt_descent.bemt_autorotation(
@@ -237,7 +241,7 @@ async def vertical_envelope(body: EnvelopeRequest, request: Request, units: Unit
     settings = settings_of(request)
     convert.check_sweep(settings.max_sweep_points, climb_rate=body.climb_rate)
     air = convert.air_state(body.atmosphere)
-    rotor = convert.rotor(body.rotor, body.airfoils)
+    rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
     climb_rates = body.climb_rate
     if climb_rates is None:
         v_h = float(descent.hover_induced_velocity(body.weight, rotor.disk_area, air.density))

@@ -5,18 +5,19 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from fastapi import APIRouter, Query
+from fastapi import Query
 
 from rotor_engine import optimum_rotor
 
 from .. import convert
-from ..errors import PROBLEM_RESPONSES, ProblemError
+from ..errors import ProblemError
+from ..routing import topic_router
 from ..schemas.common import SpanTable
 from ..schemas.design import DesignedRotor, OptimumHoverRotorRequest, OptimumHoverRotorResponse
 from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
 
 UNITS = Query("si", description=UNITS_QUERY_DESCRIPTION)
-router = APIRouter(prefix="/v1/design", tags=["design"], responses=PROBLEM_RESPONSES)
+router = topic_router("design", "/v1/design")
 _DEG = convert.DEGREES
 _SPANWISE = {
     "x": ("stations", 1.0),

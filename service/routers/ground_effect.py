@@ -4,19 +4,19 @@ from __future__ import annotations
 
 import math
 
-from fastapi import APIRouter, Query, Request
+from fastapi import Query, Request
 
 from rotor_engine import ground_effect, momentum
 
 from .. import convert
 from ..config import settings_of
-from ..errors import PROBLEM_RESPONSES
+from ..routing import topic_router
 from ..schemas.common import is_sweep
 from ..schemas.ground_effect import GroundEffectRequest, GroundEffectResponse
 from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
 
 UNITS = Query("si", description=UNITS_QUERY_DESCRIPTION)
-router = APIRouter(prefix="/v1", tags=["ground effect"], responses=PROBLEM_RESPONSES)
+router = topic_router("ground effect", "/v1")
 _FIELDS = {name: (name, 1.0) for name in ("height_ratio", "thrust_ratio", "power_ratio", "speed_ratio")}
 
 

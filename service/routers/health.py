@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter, Request, Response
+from fastapi import Request, Response
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 from pydantic import BaseModel, Field
 
-router = APIRouter(tags=["operations"])
+from ..routing import topic_router
+
+router = topic_router("operations", problems=False)
 
 
 class Health(BaseModel):

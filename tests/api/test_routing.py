@@ -1,0 +1,155 @@
+"""The lean request path (service/routing.py) and the rotor cache (service/rotor_cache.py) against the plain one.
+
+The reference is the same app with every route rebuilt as FastAPI's own ``APIRoute`` (json.loads, dependency
+solving, response re-validation and encoding) and the rotor cache off. For every example request of the
+OpenAPI document the two must give the same status and the same JSON; for malformed requests, the same status
+and the same offending fields. The rotor cache must hand back a rotor only for an identical rotor block and
+airfoils map.
+"""
+
+import httpx
+import pytest
+from fastapi.routing import APIRoute
+
+from service.config import Settings
+from service.examples import EXAMPLES, ROTOR
+from service.main import create_app
+from service.rotor_cache import RotorCache
+from service.routing import ModelRoute
+
+pytestmark = pytest.mark.anyio
+
+
+def _reference_app(settings: Settings):
+    app = create_app(settings.model_copy(update={"rotor_cache_entries": 0}))
+    for index, route in enumerate(app.router.routes):
+        if isinstance(route, ModelRoute):
+            app.router.routes[index] = APIRoute(
+                route.path, route.endpoint, response_model=route.response_model, methods=route.methods,
+                name=route.name, responses=route.responses, tags=route.tags,
+            )
+    return app
+
+
+@pytest.fixture
+async def reference(settings):
+    app = _reference_app(settings)
+    assert not any(isinstance(r, ModelRoute) for r in app.router.routes)
+    async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://testserver") as c:
+        yield c
+
+
+def test_every_api_operation_takes_the_lean_path(app):
+    lean = {r.path for r in app.router.routes if isinstance(r, ModelRoute)}
+    assert {path.split("?")[0] for _, path, _ in EXAMPLES} <= lean
+
+
+@pytest.mark.parametrize(("method", "path", "body"), EXAMPLES, ids=[f"{m} {p}" for m, p, _ in EXAMPLES])
+async def test_examples_answer_as_fastapis_own_handler(client, reference, method, path, body):
+    ours = await client.request(method, path, json=body)
+    theirs = await reference.request(method, path, json=body)
+    assert ours.status_code == theirs.status_code == 200, ours.text
+    assert ours.headers["content-type"] == theirs.headers["content-type"]
+    assert ours.json() == theirs.json()
+
+
+MALFORMED = [
+    ("POST", "/v1/axial/blade-element", {"rotor": ROTOR}),  # no operating variable
+    ("POST", "/v1/axial/blade-element", {"collective": 6.0}),  # no rotor
+    ("POST", "/v1/axial/blade-element", {"rotor": {**ROTOR, "blade_count": "four"}, "collective": 6.0}),
+    ("POST", "/v1/axial/blade-element", {"rotor": {**ROTOR, "radius": -1.0}, "collective": 6.0}),
+    ("POST", "/v1/axial/blade-element", {"rotor": ROTOR, "collective": 6.0, "colective": 6.0}),
+    ("POST", "/v1/axial/blade-element?units=metric", {"rotor": ROTOR, "collective": 6.0}),
+    ("POST", "/v1/axial/bemt", {"rotor": ROTOR, "collective": 6.0, "stations": 0}),
+    ("POST", "/v1/axial/momentum", {"thrust": "71 kN", "radius": "8 parsecs"}),
+    ("POST", "/v1/autorotation", {"rotor": ROTOR, "weight": 71172, "collective": 2.0, "method": "exact"}),
+    ("GET", "/v1/axial/induced-velocity-curve?points=1", None),
+    ("GET", "/v1/axial/induced-velocity-curve?model=glauert", None),
+]
+
+
+@pytest.mark.parametrize(("method", "path", "body"), MALFORMED)
+async def test_malformed_requests_name_the_same_fields(client, reference, method, path, body):
+    ours = await client.request(method, path, json=body)
+    theirs = await reference.request(method, path, json=body)
+    assert ours.status_code == theirs.status_code
+    assert 400 <= ours.status_code < 500
+    assert ours.headers["content-type"].startswith("application/problem+json")
+    assert [e["field"] for e in ours.json()["errors"]] == [e["field"] for e in theirs.json()["errors"]]
+
+
+@pytest.mark.parametrize("raw", [b'{"rotor": {"radius": 8', b"[" * 5000, b"{'rotor': 1}"])
+async def test_invalid_json_is_400_naming_the_body(client, raw):
+    response = await client.post("/v1/axial/blade-element", content=raw, headers={"content-type": "application/json"})
+    assert response.status_code == 400
+    assert response.headers["content-type"].startswith("application/problem+json")
+    assert [e["field"] for e in response.json()["errors"]] == ["body"]
+
+
+async def test_empty_body_is_the_missing_body(client, reference):
+    ours = await client.post("/v1/axial/blade-element", content=b"", headers={"content-type": "application/json"})
+    theirs = await reference.post("/v1/axial/blade-element", content=b"", headers={"content-type": "application/json"})
+    assert ours.status_code == theirs.status_code == 422
+    assert ours.json()["errors"] == theirs.json()["errors"] == [{"field": "body", "reason": "Field required"}]
+
+
+# --- the rotor cache -----------------------------------------------------------------------------------------
+
+BLADE_ELEMENT = {"rotor": ROTOR, "collective": 6.0}
+
+
+async def test_a_repeated_rotor_is_built_once_and_answers_the_same(app, client, reference):
+    first = await client.post("/v1/axial/blade-element", json=BLADE_ELEMENT)
+    second = await client.post("/v1/axial/blade-element", json=BLADE_ELEMENT)
+    uncached = await reference.post("/v1/axial/blade-element", json=BLADE_ELEMENT)
+    assert first.json() == second.json() == uncached.json()
+    assert len(app.state.rotors) == 1
+
+
+async def test_any_difference_in_the_rotor_or_its_airfoils_is_a_new_rotor(app, client):
+    base = (await client.post("/v1/axial/blade-element", json=BLADE_ELEMENT)).json()["ct"]
+    steeper = {"rotor": {**ROTOR, "airfoil": {**ROTOR["airfoil"], "lift_curve_slope": 6.0}}, "collective": 6.0}
+    assert (await client.post("/v1/axial/blade-element", json=steeper)).json()["ct"] > base
+    by_ref = {"rotor": {**ROTOR, "airfoil": {"ref": "main"}}, "collective": 6.0}
+    ct_a = (await client.post("/v1/axial/blade-element", json={**by_ref, "airfoils": {"main": ROTOR["airfoil"]}}))
+    ct_b = await client.post(
+        "/v1/axial/blade-element", json={**by_ref, "airfoils": {"main": {**ROTOR["airfoil"], "lift_curve_slope": 6.0}}}
+    )
+    assert ct_a.json()["ct"] == pytest.approx(base, rel=1e-12)  # the same airfoil, reached by reference
+    assert ct_b.json()["ct"] > ct_a.json()["ct"]  # same rotor block, different airfoils map: not the cached rotor
+    assert len(app.state.rotors) == 4
+
+
+def test_cache_evicts_the_least_recently_used_by_count_and_by_size():
+    cache = RotorCache(max_entries=2, max_key_bytes=10)
+    built = []
+
+    def build(name):
+        return lambda: built.append(name) or name
+
+    assert cache.get("a", build("a")) == "a"
+    assert cache.get("b", build("b")) == "b"
+    assert cache.get("a", build("a2")) == "a"  # a hit, and now the most recent
+    cache.get("c", build("c"))  # over two entries: b, the least recent, goes
+    assert cache.get("b", build("b2")) == "b2"
+    assert built == ["a", "b", "c", "b2"]
+    cache.get("x" * 9, build("long"))  # 1 + 1 + 9 bytes of keys exceed 10: c, now the least recent, goes
+    assert len(cache) == 2
+    assert cache.get("b", build("b3")) == "b2"
+    cache.get("y" * 11, build("huge"))  # longer than the whole budget: answered, never stored
+    assert len(cache) == 2
+    assert built == ["a", "b", "c", "b2", "long", "huge"]
+
+
+def test_a_failed_build_stores_nothing_and_zero_entries_disables():
+    cache = RotorCache(max_entries=4, max_key_bytes=100)
+
+    def fail():
+        raise ValueError("bad rotor")
+
+    with pytest.raises(ValueError):
+        cache.get("k", fail)
+    assert len(cache) == 0
+    off = RotorCache(max_entries=0, max_key_bytes=100)
+    off.get("k", lambda: "rotor")
+    assert len(off) == 0
