@@ -94,10 +94,11 @@ def _collective_from_ct(rotor, ct, lam, k: BladeMoments):
 def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: BladeMoments):
     """C_T, λ, B and the iteration count; with tip loss, C_T = C_T(B(C_T)) is solved to TIP_LOSS_TOLERANCE.
 
-    F(c) = C_T(B(c)) − c falls with c (a larger C_T shortens B), from F(0) = C_T(B = 1) > 0 to
-    F(C_T(B = 1)) ≤ 0, so the root is bracketed; Illinois regula falsi finds it. (Plain fixed-point iteration
-    can oscillate for ever at small C_T, where dB/dC_T = −1/(b√(2C_T)) is unbounded.) Points with
-    C_T(B = 1) ≤ 0 keep it and B = 1; the caller refuses them.
+    The root of F(c) = C_T(B(c)) − c, from F(0) = C_T(B = 1) > 0: fixed-point steps c ← C_T(B(c)) until F
+    changes sign, then Illinois regula falsi inside the bracket. Plain fixed-point iteration alone oscillates for
+    ever at small C_T, where dB/dC_T = −1/(b√(2C_T)) is unbounded; a bracket from the start does not exist when
+    strong negative twist makes the tip sections carry negative lift (a shorter B then gives more thrust).
+    Points with C_T(B = 1) ≤ 0 keep it and B = 1; the caller refuses them.
     """
     ct, lam = _thrust_coefficient(rotor, collective, lam_c, whole_blade)
     if tip_model is TIP_LOSS_MODELS["none"][0]:
@@ -108,15 +109,19 @@ def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: Bla
         ct_tip, lam_tip = _thrust_coefficient(rotor, collective, lam_c, blade_moments(rotor, tip))
         return ct_tip - c, tip, lam_tip
 
-    a, b = np.zeros_like(ct), np.maximum(ct, 0.0)
-    fa, (fb, tip, lam) = b, residual(b)
+    a, fa = np.zeros_like(ct), np.maximum(ct, 0.0)  # F(0) = C_T(B = 1)
+    b = fa
+    fb, tip, lam = residual(b)
     for iteration in range(1, TIP_LOSS_MAX_ITERATIONS + 1):
         if np.all((np.abs(b - a) <= TIP_LOSS_TOLERANCE * np.abs(b)) | (fb == 0.0)):
             return b + fb, lam, tip, iteration  # the thrust of the blade with tip loss B(b)
-        c = b - fb * (b - a) / np.where(fb == fa, 1.0, fb - fa)
+        bracketed = fa * fb < 0.0
+        secant = b - fb * (b - a) / np.where(fb == fa, 1.0, fb - fa)
+        c = np.where(bracketed, secant, b + fb)
         fc, tip, lam = residual(c)
         crossed = fc * fb < 0.0
-        a, fa = np.where(crossed, b, a), np.where(crossed, fb, 0.5 * fa)  # Illinois: halve the retained end
+        keep = bracketed & ~crossed  # Illinois: keep the old end, halve its residual
+        a, fa = np.where(keep, a, b), np.where(keep, 0.5 * fa, fb)
         b, fb = c, fc
     residual_ct = float(np.max(np.abs(fb), initial=0.0))
     raise ConvergenceError(

@@ -12,5 +12,7 @@ import numpy as np
 
 def broadcast(*values) -> tuple:
     """The values as float arrays broadcast to one shape; numpy scalars when that shape is ``()``."""
-    arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in values))
-    return tuple(a[()] if a.ndim == 0 else a for a in arrays)
+    arrays = [np.asarray(v, dtype=float) for v in values]
+    if all(a.ndim == 0 for a in arrays):
+        return tuple(a[()] for a in arrays)
+    return tuple(np.broadcast_arrays(*arrays))

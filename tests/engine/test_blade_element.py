@@ -103,6 +103,22 @@ def test_betz_tip_loss_converges_at_vanishing_thrust():
     np.testing.assert_allclose(ct, 2 * lam * (lam - lam_c), rtol=1e-9, atol=1e-15)  # Eq. (2.3.33)
 
 
+def test_betz_tip_loss_with_negative_lift_at_the_tip():
+    """With −60° of twist and 0.5° at 0.75R the tip sections carry negative lift, so Betz's shorter blade gives
+    more thrust than the whole one and F(C_T) = C_T(B(C_T)) − C_T is positive at C_T(B = 1): no bracket from the
+    start (an outside review found the solver refusing this). The answer must satisfy B = 1 − √(2C_T)/b and
+    C_T = (σa/2)∫₀^B (θ(x)x² − λx)dx with θ(x) = θ_0.75 + tw(x − 0.75) (§2.4), λ = √(C_T/2) in hover."""
+    theta, twist, blades = np.radians(0.5), np.radians(-60.0), 1
+    rotor = make_rotor(-60.0, blades=blades)
+    r = uniform_inflow_bet(rotor, OMEGA, RHO, collective=theta, tip_loss="betz")
+    ct, b_eff = r.thrust_coefficient, r.tip_loss_factor
+    assert b_eff == pytest.approx(1 - np.sqrt(2 * ct) / blades, rel=1e-12)
+    lam = np.sqrt(ct / 2)
+    bet = (SIGMA * A / 2) * (theta * b_eff**3 / 3 + twist * (b_eff**4 / 4 - 0.75 * b_eff**3 / 3) - lam * b_eff**2 / 2)
+    assert ct == pytest.approx(bet, rel=1e-10)
+    assert ct > uniform_inflow_bet(rotor, OMEGA, RHO, collective=theta).thrust_coefficient
+
+
 def test_root_cutout_profile_torque():
     r = uniform_inflow_bet(make_rotor(root_cutout=0.2), OMEGA, RHO, collective=np.radians(8.0))
     assert r.profile_power / (RHO * np.pi * RADIUS**2 * (OMEGA * RADIUS) ** 3) == pytest.approx(
