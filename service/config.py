@@ -38,7 +38,7 @@ class Settings(BaseSettings):
         256, ge=0, description="Engine rotors kept for requests that send the same rotor block (0: none)."
     )
     rotor_cache_bytes: int = Field(
-        16_777_216, ge=0, description="Most canonical-JSON bytes of the rotor blocks kept in the rotor cache."
+        67_108_864, ge=0, description="Most bytes the cached rotors may hold (their tables and keys, estimated)."
     )
     cors_origins: list[str] = Field(default_factory=list, description="Origins allowed by CORS.")
     log_level: Literal["DEBUG", "INFO", "WARNING", "ERROR"] = "INFO"

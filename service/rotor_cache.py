@@ -3,14 +3,19 @@
 Building a rotor converts its block, parses its airfoil tables (milliseconds for a C81 table) and, on first
 use, evaluates the blade's solidity moments (about 30 µs for a linear blade, most of a single-point
 blade-element analysis). Engine rotors are immutable, so sharing one between requests cannot change an answer:
-the key is the whole validated rotor block and the airfoils map it may reference, as canonical JSON.
+the key is the whole validated rotor block and the airfoils map it may reference, as canonical JSON. The cache
+is bounded by entries and by the bytes its rotors hold (their numpy tables, estimated by :func:`footprint`).
 """
 
 from __future__ import annotations
 
+import dataclasses
+import json
+import threading
 from collections import OrderedDict
 from collections.abc import Callable
 
+import numpy as np
 from fastapi import Request
 from pydantic import BaseModel
 
@@ -18,37 +23,62 @@ from rotor_engine.rotor import Rotor
 
 
 def rotor_key(spec: BaseModel, airfoils: dict[str, BaseModel] | None) -> str:
-    """Canonical text of everything a rotor is built from: its block and the request's named airfoils."""
-    named = "".join(f"|{name}={airfoil.model_dump_json()}" for name, airfoil in sorted((airfoils or {}).items()))
-    return spec.model_dump_json() + named
+    """Canonical text of everything a rotor is built from: its block and the request's named airfoils. Each part
+    is a JSON value (names as JSON strings), so the text parses back one way only: two keys are equal only when
+    the blocks and maps are."""
+    named = (f"|{json.dumps(name)}={airfoil.model_dump_json()}" for name, airfoil in sorted((airfoils or {}).items()))
+    return spec.model_dump_json() + "".join(named)
+
+
+def footprint(value) -> int:
+    """Approximate bytes an engine object holds: its numpy arrays, walked through dataclasses, tuples and lists,
+    plus a small allowance per other value."""
+    if isinstance(value, np.ndarray):
+        return value.nbytes
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return 64 + sum(footprint(getattr(value, field.name)) for field in dataclasses.fields(value))
+    if isinstance(value, tuple | list):
+        return 64 + sum(footprint(item) for item in value)
+    return 32
 
 
 class RotorCache:
-    """Least-recently-used engine rotors, bounded by entry count and by the total length of their keys (a
-    proxy for the tables they hold). Used from the event loop only; engine work in worker threads reads the
-    rotors, which are immutable."""
+    """Least-recently-used engine rotors, bounded by entry count and by the bytes they hold (key text plus
+    :func:`footprint`). Safe to use from worker threads; the rotors themselves are immutable."""
 
-    def __init__(self, max_entries: int, max_key_bytes: int) -> None:
-        self.max_entries, self.max_key_bytes = max_entries, max_key_bytes
-        self._rotors: OrderedDict[str, Rotor] = OrderedDict()
-        self._key_bytes = 0
+    def __init__(self, max_entries: int, max_bytes: int) -> None:
+        self.max_entries, self.max_bytes = max_entries, max_bytes
+        self._rotors: OrderedDict[str, tuple[Rotor, int]] = OrderedDict()
+        self._bytes = 0
+        self._lock = threading.Lock()
 
     def __len__(self) -> int:
         return len(self._rotors)
 
+    @property
+    def bytes(self) -> int:
+        """Bytes held by the cached rotors and their keys (estimated)."""
+        return self._bytes
+
     def get(self, key: str, build: Callable[[], Rotor]) -> Rotor:
-        """The rotor stored under ``key``, or ``build()`` stored under it (a build that raises stores nothing)."""
-        rotor = self._rotors.get(key)
-        if rotor is not None:
-            self._rotors.move_to_end(key)
+        """The rotor stored under ``key``, or ``build()`` stored under it (a build that raises stores nothing; one
+        larger than the whole budget is returned without being stored)."""
+        with self._lock:
+            hit = self._rotors.get(key)
+            if hit is not None:
+                self._rotors.move_to_end(key)
+                return hit[0]
+        rotor = build()  # outside the lock: a slow table parse must not hold up other requests
+        size = len(key.encode()) + footprint(rotor)
+        if not self.max_entries or size > self.max_bytes:
             return rotor
-        rotor = build()
-        if self.max_entries and len(key) <= self.max_key_bytes:
-            self._rotors[key] = rotor
-            self._key_bytes += len(key)
-            while len(self._rotors) > self.max_entries or self._key_bytes > self.max_key_bytes:
-                evicted, _ = self._rotors.popitem(last=False)
-                self._key_bytes -= len(evicted)
+        with self._lock:
+            if key not in self._rotors:
+                self._rotors[key] = (rotor, size)
+                self._bytes += size
+            while len(self._rotors) > self.max_entries or self._bytes > self.max_bytes:
+                _, (_, evicted) = self._rotors.popitem(last=False)
+                self._bytes -= evicted
         return rotor
 
 

@@ -6,10 +6,15 @@ signature as a dependency graph, then validates and encodes the response model a
 single-point request that is about as long as the physics. ``ModelRoute`` does the same work once, for the
 signatures the routers use (a body model, the ``Request``, query parameters); any other signature falls back to
 FastAPI's handler. The OpenAPI document is unchanged: it is built from the same signature.
+
+What a client can tell apart from FastAPI's handler: bodies must be UTF-8 (RFC 8259 §8.1; a byte-order mark is
+ignored), where ``json.loads`` also guessed UTF-16 and UTF-32; JSON nested deeper than pydantic-core's 200 levels
+is a 400 rather than a 422; and a malformed body's reason is pydantic's ("Invalid JSON: ... at line 1 column 9").
 """
 
 from __future__ import annotations
 
+import codecs
 import inspect
 import typing
 from collections.abc import Callable, Coroutine
@@ -51,7 +56,7 @@ def _plan(endpoint: Callable[..., Any]) -> _Plan | None:
         annotation = hints.get(name)
         if annotation is Request:
             request_name = name
-        elif isinstance(parameter.default, Query):
+        elif _plain_query(name, parameter.default, annotation):
             field = parameter.default
             query.append(_QueryParameter(name, field.default, TypeAdapter(Annotated[annotation, field])))
         elif inspect.isclass(annotation) and issubclass(annotation, BaseModel) and body_name is None:
@@ -59,6 +64,17 @@ def _plan(endpoint: Callable[..., Any]) -> _Plan | None:
         else:
             return None
     return _Plan(body_name, body_model, request_name, tuple(query))
+
+
+def _plain_query(name: str, default: Any, annotation: Any) -> bool:
+    """A query parameter the lean handler reads: declared with ``Query``, not renamed, and not repeated."""
+    return isinstance(default, Query) and default.alias in (None, name) and not _is_list(annotation)
+
+
+def _is_list(annotation: Any) -> bool:
+    """Whether a query annotation takes repeated parameters (FastAPI collects those into a list)."""
+    origin = typing.get_origin(annotation)
+    return origin in (list, set, tuple) or any(_is_list(arg) for arg in typing.get_args(annotation))
 
 
 def _located(error: ValidationError, prefix: tuple[str | int, ...]) -> list[dict[str, Any]]:
@@ -72,7 +88,7 @@ class ModelRoute(APIRoute):
 
     def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
         plan = _plan(self.endpoint)
-        if plan is None or not inspect.iscoroutinefunction(self.endpoint):
+        if plan is None or self.dependencies or not inspect.iscoroutinefunction(self.endpoint):
             return super().get_route_handler()
         endpoint, status_code = self.endpoint, self.status_code or 200
         serialise = TypeAdapter(self.response_model).dump_json if self.response_model else None
@@ -80,16 +96,7 @@ class ModelRoute(APIRoute):
         async def handler(request: Request) -> Response:
             arguments: dict[str, Any] = {}
             errors: list[dict[str, Any]] = []
-            if plan.body_model is not None:
-                raw = await request.body()
-                if not raw:
-                    errors.append({"type": "missing", "loc": ("body",), "msg": "Field required", "input": None})
-                else:
-                    try:
-                        arguments[plan.body_name] = plan.body_model.model_validate_json(raw)
-                    except ValidationError as error:
-                        errors += _located(error, ("body",))
-            for parameter in plan.query:
+            for parameter in plan.query:  # query before body, as FastAPI lists them
                 value = request.query_params.get(parameter.name)
                 if value is None:
                     arguments[parameter.name] = parameter.default
@@ -98,6 +105,15 @@ class ModelRoute(APIRoute):
                     arguments[parameter.name] = parameter.adapter.validate_python(value, strict=False)
                 except ValidationError as error:
                     errors += _located(error, ("query", parameter.name))
+            if plan.body_model is not None:
+                raw = (await request.body()).removeprefix(codecs.BOM_UTF8)  # RFC 8259 §8.1: a BOM may be ignored
+                if not raw:
+                    errors.append({"type": "missing", "loc": ("body",), "msg": "Field required", "input": None})
+                else:
+                    try:
+                        arguments[plan.body_name] = plan.body_model.model_validate_json(raw)
+                    except ValidationError as error:
+                        errors += _located(error, ("body",))
             if errors:
                 raise RequestValidationError(errors)
             if plan.request_name is not None:

@@ -23,7 +23,8 @@ class AirfoilSpec(ApiModel):
         "1/rad", "Lift-curve slope a [1/rad], 0.5 to 10; the notes use 5.73", example="0.1 1/deg", ge=0.5, le=10
     ) = NOTES_LIFT_CURVE_SLOPE
     drag_coefficients: list[Annotated[float, Field(ge=-10, le=10)]] = Field(
-        list(NOTES_DRAG_COEFFICIENTS),
+        default_factory=lambda: list(NOTES_DRAG_COEFFICIENTS),  # a factory: a list default is deep-copied each time
+        json_schema_extra={"default": list(NOTES_DRAG_COEFFICIENTS)},
         min_length=3,
         max_length=3,
         description="Profile-drag polynomial (δ0, δ1, δ2) of C_d0 = δ0 + δ1 α + δ2 α², α in rad [-, 1/rad, 1/rad^2]; "

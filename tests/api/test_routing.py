@@ -15,9 +15,12 @@ from service.config import Settings
 from service.examples import EXAMPLES, ROTOR
 from service.main import create_app
 from service.rotor_cache import RotorCache
-from service.routing import ModelRoute
+from service.routing import ModelRoute, _plan
+from service.schemas.axial import BladeElementRequest
+from tests.api.conftest import assert_problem
 
 pytestmark = pytest.mark.anyio
+JSON = {"content-type": "application/json"}
 
 
 def _reference_app(settings: Settings):
@@ -40,7 +43,7 @@ async def reference(settings):
 
 
 def test_every_api_operation_takes_the_lean_path(app):
-    lean = {r.path for r in app.router.routes if isinstance(r, ModelRoute)}
+    lean = {r.path for r in app.router.routes if isinstance(r, ModelRoute) and _plan(r.endpoint) is not None}
     assert {path.split("?")[0] for _, path, _ in EXAMPLES} <= lean
 
 
@@ -60,6 +63,7 @@ MALFORMED = [
     ("POST", "/v1/axial/blade-element", {"rotor": {**ROTOR, "radius": -1.0}, "collective": 6.0}),
     ("POST", "/v1/axial/blade-element", {"rotor": ROTOR, "collective": 6.0, "colective": 6.0}),
     ("POST", "/v1/axial/blade-element?units=metric", {"rotor": ROTOR, "collective": 6.0}),
+    ("POST", "/v1/axial/blade-element?units=metric", {"rotor": ROTOR, "collective": "six"}),  # query, then body
     ("POST", "/v1/axial/bemt", {"rotor": ROTOR, "collective": 6.0, "stations": 0}),
     ("POST", "/v1/axial/momentum", {"thrust": "71 kN", "radius": "8 parsecs"}),
     ("POST", "/v1/autorotation", {"rotor": ROTOR, "weight": 71172, "collective": 2.0, "method": "exact"}),
@@ -84,6 +88,16 @@ async def test_invalid_json_is_400_naming_the_body(client, raw):
     assert response.status_code == 400
     assert response.headers["content-type"].startswith("application/problem+json")
     assert [e["field"] for e in response.json()["errors"]] == ["body"]
+
+
+async def test_bodies_are_utf8_and_a_byte_order_mark_is_ignored(client):
+    text = '{"rotor": {"radius": 8.0, "blade_count": 4, "chord": 0.6, "tip_speed": 200.0}, "collective": 6.0}'
+    plain = await client.post("/v1/axial/blade-element", content=text.encode(), headers=JSON)
+    marked = await client.post("/v1/axial/blade-element", content=b"\xef\xbb\xbf" + text.encode(), headers=JSON)
+    assert plain.status_code == marked.status_code == 200
+    assert plain.json() == marked.json()
+    utf16 = await client.post("/v1/axial/blade-element", content=text.encode("utf-16"), headers=JSON)
+    assert_problem(utf16, 400, "body")
 
 
 async def test_empty_body_is_the_missing_body(client, reference):
@@ -120,8 +134,19 @@ async def test_any_difference_in_the_rotor_or_its_airfoils_is_a_new_rotor(app, c
     assert len(app.state.rotors) == 4
 
 
+async def test_airfoil_names_cannot_forge_another_requests_key(client):
+    """The names are JSON strings in the key, so a name holding '|' and '=' cannot spell another request's map
+    (found by an outside review: B used to get A's cached rotor instead of its 422)."""
+    rotor = {**ROTOR, "airfoil": {"ref": "b"}}
+    a = {"rotor": rotor, "collective": 6.0, "airfoils": {"a": {"ref": "x"}, "b": {"lift_curve_slope": 6.0}}}
+    dumped = BladeElementRequest.model_validate(a).airfoils["a"].model_dump_json()  # {"ref":"x"}, unused by A
+    b = {"rotor": rotor, "collective": 6.0, "airfoils": {f"a={dumped}|b": {"lift_curve_slope": 6.0}}}
+    assert (await client.post("/v1/axial/blade-element", json=a)).status_code == 200
+    assert_problem(await client.post("/v1/axial/blade-element", json=b), 422, "rotor.airfoil.ref")
+
+
 def test_cache_evicts_the_least_recently_used_by_count_and_by_size():
-    cache = RotorCache(max_entries=2, max_key_bytes=10)
+    cache = RotorCache(max_entries=2, max_bytes=100)  # a string "rotor" holds 32 bytes, plus its key's
     built = []
 
     def build(name):
@@ -131,18 +156,30 @@ def test_cache_evicts_the_least_recently_used_by_count_and_by_size():
     assert cache.get("b", build("b")) == "b"
     assert cache.get("a", build("a2")) == "a"  # a hit, and now the most recent
     cache.get("c", build("c"))  # over two entries: b, the least recent, goes
-    assert cache.get("b", build("b2")) == "b2"
-    assert built == ["a", "b", "c", "b2"]
-    cache.get("x" * 9, build("long"))  # 1 + 1 + 9 bytes of keys exceed 10: c, now the least recent, goes
-    assert len(cache) == 2
-    assert cache.get("b", build("b3")) == "b2"
-    cache.get("y" * 11, build("huge"))  # longer than the whole budget: answered, never stored
-    assert len(cache) == 2
+    assert cache.get("b", build("b2")) == "b2"  # rebuilt; a goes
+    assert built == ["a", "b", "c", "b2"] and cache.bytes == 2 * 33
+    cache.get("x" * 40, build("long"))  # 33 + 33 + 72 bytes exceed 100: c, then b2 go
+    assert len(cache) == 1 and cache.bytes == 72
+    cache.get("y" * 80, build("huge"))  # 112 bytes, more than the whole budget: answered, never stored
+    assert len(cache) == 1
     assert built == ["a", "b", "c", "b2", "long", "huge"]
 
 
+def test_the_budget_counts_the_tables_a_rotor_holds():
+    import numpy as np
+
+    from rotor_engine.airfoil import LinearAirfoil
+    from rotor_engine.rotor import Rotor, Tabulated, linear_twist
+    from service.rotor_cache import footprint
+
+    table = np.zeros((400, 99))
+    assert footprint((table, [table, 1.0])) >= 2 * table.nbytes
+    rotor = Rotor(8.0, 4, Tabulated((0.0, 1.0), (0.5, 0.4)), linear_twist(0.0), 0.0, LinearAirfoil())
+    assert 0 < footprint(rotor) < 10_000
+
+
 def test_a_failed_build_stores_nothing_and_zero_entries_disables():
-    cache = RotorCache(max_entries=4, max_key_bytes=100)
+    cache = RotorCache(max_entries=4, max_bytes=100)
 
     def fail():
         raise ValueError("bad rotor")
@@ -150,6 +187,6 @@ def test_a_failed_build_stores_nothing_and_zero_entries_disables():
     with pytest.raises(ValueError):
         cache.get("k", fail)
     assert len(cache) == 0
-    off = RotorCache(max_entries=0, max_key_bytes=100)
+    off = RotorCache(max_entries=0, max_bytes=100)
     off.get("k", lambda: "rotor")
     assert len(off) == 0
