@@ -3,9 +3,11 @@
 
     python3 tasks.py bench [--duration SECONDS] [--connections N] [--peer] [--load]
 
-1. Service throughput: single-point blade-element requests/s ÷ a bare FastAPI endpoint with a
-   similar-size pydantic body (goal ≥ 0.8). Both servers run with the README's server settings on
-   127.0.0.1, one worker, loaded by the same bounded httpx load loop for a fixed time.
+1. Service throughput: single-point blade-element requests/s ÷ a bare FastAPI endpoint that does no physics,
+   with the same request body and a response of the same shape and size (goal ≥ 0.8; benchmarks/bare_app.py).
+   Both servers run with the README's server settings on 127.0.0.1, one worker, pinned to core 0 while the
+   load generator (a minimal keep-alive asyncio client, --connections connections) runs on core 1; the two
+   are loaded in alternating rounds of --duration seconds and the ratio is the median of the rounds'.
 2. A 10,000-collective sweep in one request: wall time ÷ engine-only time for the same sweep.
 3. BEMT, 1,000 collectives × 50 stations in one call: time per operating point, ÷ a plain per-point
    Python loop over the same engine, ÷ a minimal hand-written numpy BEMT of the same case, and the
@@ -46,8 +48,16 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
+#: With two or more cores, servers run on core 0 and the load generator on core 1, so neither steals the
+#: other's core (on this 2-core machine, unpinned rounds scattered by +-0.15 in the ratio).
+PINNED = hasattr(os, "sched_setaffinity") and len(os.sched_getaffinity(0)) >= 2
+SERVER_CPUS, CLIENT_CPUS = ({min(os.sched_getaffinity(0))}, set(sorted(os.sched_getaffinity(0))[1:])) if PINNED \
+    else (None, None)
+
+
 def start(command: list[str], port: int, env: dict[str, str] | None = None) -> subprocess.Popen:
-    process = subprocess.Popen(command, cwd=ROOT, env={**os.environ, **(env or {})},
+    pin = (lambda: os.sched_setaffinity(0, SERVER_CPUS)) if PINNED else None
+    process = subprocess.Popen(command, cwd=ROOT, env={**os.environ, **(env or {})}, preexec_fn=pin,
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 30
     while time.monotonic() < deadline:
@@ -98,34 +108,49 @@ async def load(url: str, body: dict, duration: float, connections: int) -> dict[
             "p99_ms": 1e3 * latencies[int(0.99 * (len(latencies) - 1))], "errors": errors, "requests": len(latencies)}
 
 
-def service_vs_bare(duration: float, connections: int) -> list[tuple[str, str]]:
-    rows = []
+def service_vs_bare(duration: float, connections: int, rounds: int = 3) -> list[tuple[str, str]]:
+    """Requests/s of the two servers, measured in alternating rounds of ``duration`` seconds each (the machine's
+    speed drifts by several per cent between runs); the ratio is the median of the rounds' ratios."""
     port_service, port_bare = free_port(), free_port()
     service = start([sys.executable, "-m", "service"], port_service,
                     {"ROTOR_PORT": str(port_service), "ROTOR_LOG_LEVEL": "WARNING"})
     bare = start([sys.executable, "-m", "uvicorn", "benchmarks.bare_app:app", "--port", str(port_bare),
                   "--log-level", "warning", "--no-access-log"], port_bare)
+    targets = {"bare": f"http://127.0.0.1:{port_bare}/echo",
+               "service": f"http://127.0.0.1:{port_service}/v1/axial/blade-element"}
+    results: dict[str, list[dict[str, float]]] = {"bare": [], "service": []}
+    everywhere = os.sched_getaffinity(0) if PINNED else None
     try:
-        bare_body = {"rotor": ROTOR, "collective": 6.0}
-        asyncio.run(load(f"http://127.0.0.1:{port_bare}/echo", bare_body, 1.0, connections))  # warm-up
-        asyncio.run(load(f"http://127.0.0.1:{port_service}/v1/axial/blade-element", SERVICE_BODY, 1.0, connections))
-        ours = asyncio.run(load(f"http://127.0.0.1:{port_service}/v1/axial/blade-element", SERVICE_BODY,
-                                duration, connections))
-        base = asyncio.run(load(f"http://127.0.0.1:{port_bare}/echo", bare_body, duration, connections))
+        if PINNED:
+            os.sched_setaffinity(0, CLIENT_CPUS)
+        for url in targets.values():
+            asyncio.run(load(url, SERVICE_BODY, 1.0, connections))  # warm-up
+        for _ in range(rounds):
+            for name, url in targets.items():
+                results[name].append(asyncio.run(load(url, SERVICE_BODY, duration, connections)))
     finally:
+        if PINNED:
+            os.sched_setaffinity(0, everywhere)
         for process in (service, bare):
             process.terminate()
             process.wait(20)
-    for name, r in (("bare FastAPI endpoint", base), ("service blade-element", ours)):
-        rows.append((f"{name}: req/s, p50, p99, errors",
-                     f"{r['rps']:.0f}, {r['p50_ms']:.2f} ms, {r['p99_ms']:.2f} ms, {r['errors']}"))
-    rows.append(("service ÷ bare requests/s (goal >= 0.8)", f"{ours['rps'] / base['rps']:.2f}"))
+    rows = [("servers on core(s), load generator on core(s)",
+             f"{sorted(SERVER_CPUS)}, {sorted(CLIENT_CPUS)}" if PINNED else "not pinned (fewer than 2 cores)")]
+    for name, label in (("bare", "bare FastAPI endpoint"), ("service", "service blade-element")):
+        best = max(results[name], key=lambda r: r["rps"])
+        rows.append((f"{label}: req/s (best of {rounds} rounds), p50, p99, errors",
+                     f"{best['rps']:.0f}, {best['p50_ms']:.2f} ms, {best['p99_ms']:.2f} ms, "
+                     f"{sum(r['errors'] for r in results[name])}"))
+    ratios = [ours["rps"] / base["rps"] for ours, base in zip(results["service"], results["bare"], strict=True)]
+    rows.append(("service ÷ bare requests/s, median of the rounds (goal >= 0.8)",
+                 f"{statistics.median(ratios):.2f} (rounds: {', '.join(f'{r:.2f}' for r in ratios)})"))
     return rows
 
 
 def sweep_vs_engine() -> list[tuple[str, str]]:
     from rotor_engine.blade_element import uniform_inflow_bet
     from service import convert
+    from service.config import Settings
     from service.main import create_app
     from service.schemas.common import RotorSpec
 
@@ -134,7 +159,7 @@ def sweep_vs_engine() -> list[tuple[str, str]]:
     omega = 200.0 / 8.0
     engine = min(_timed(lambda: uniform_inflow_bet(rotor, omega, 1.225, collective=np.radians(collectives)))
                  for _ in range(20))
-    app = create_app()
+    app = create_app(Settings(log_level="WARNING"))
     body = json.dumps({"rotor": ROTOR, "collective": collectives.tolist()}).encode()
 
     async def one() -> float:
@@ -191,6 +216,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--duration", type=float, default=5.0, help="seconds of load per server")
     parser.add_argument("--connections", type=int, default=16, help="concurrent connections")
+    parser.add_argument("--rounds", type=int, default=5, help="alternating rounds per server")
     parser.add_argument("--peer", action="store_true", help="add the peer BEM comparison (installs dynbem "
                                                              "into a throwaway venv under /tmp)")
     parser.add_argument("--load", action="store_true", help="add the mixed-endpoint load test (64 connections, "
@@ -199,7 +225,7 @@ def main() -> None:
     rows = [("machine", f"{os.cpu_count()} cores, Python {sys.version.split()[0]}, numpy {np.__version__}")]
     rows += sweep_vs_engine()
     rows += bemt_batched()
-    rows += service_vs_bare(args.duration, args.connections)
+    rows += service_vs_bare(args.duration, args.connections, args.rounds)
     if args.peer:
         from benchmarks.peer_bem import peer_rows
         rows += peer_rows()

@@ -123,8 +123,10 @@ DEGREES = 180.0 / math.pi
 
 
 def radians(value):
-    """Degrees (number or list) → radians array."""
-    return np.radians(np.asarray(value, dtype=float))
+    """Degrees → radians: a float for a number, an array for a list (a sweep)."""
+    if isinstance(value, list):
+        return np.radians(np.asarray(value, dtype=float))
+    return math.radians(value)
 
 
 def finish(response, system: UnitSystem):
@@ -159,13 +161,11 @@ def check_sweep(limit: int, **operating_variables) -> None:
 
 def per_point(values, sweep: bool, scale: float = 1.0, name: str = "result"):
     """Engine array → JSON number or list; refuses a non-finite value (naming the output) instead of emitting NaN."""
-    array = np.asarray(values, dtype=float)
-    if scale != 1.0:
-        array = array * scale
     if sweep:
+        array = np.asarray(values, dtype=float) * scale
         finite, value = bool(np.isfinite(array).all()), array.tolist()
     else:
-        value = array.item()
+        value = _first(values) * scale
         finite = math.isfinite(value)
     if not finite:
         reason = f"the analysis produced a non-finite {name}: the inputs lie outside the model's range"
