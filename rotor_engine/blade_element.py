@@ -94,11 +94,14 @@ def _collective_from_ct(rotor, ct, lam, k: BladeMoments):
 def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: BladeMoments):
     """C_T, λ, B and the iteration count; with tip loss, C_T = C_T(B(C_T)) is solved to TIP_LOSS_TOLERANCE.
 
-    The root of F(c) = C_T(B(c)) − c, from F(0) = C_T(B = 1) > 0: fixed-point steps c ← C_T(B(c)) until F
-    changes sign, then Illinois regula falsi inside the bracket. Plain fixed-point iteration alone oscillates for
-    ever at small C_T, where dB/dC_T = −1/(b√(2C_T)) is unbounded; a bracket from the start does not exist when
-    strong negative twist makes the tip sections carry negative lift (a shorter B then gives more thrust).
-    Points with C_T(B = 1) ≤ 0 keep it and B = 1; the caller refuses them.
+    The root of F(c) = C_T(B(c)) − c, from F(0) = C_T(B = 1) > 0: steps towards the root (fixed-point steps
+    c ← C_T(B(c)), or secant extrapolations while |F| falls) until F changes sign, then Illinois regula falsi
+    inside the bracket. Plain fixed-point iteration alone oscillates for ever at small C_T, where
+    dB/dC_T = −1/(b√(2C_T)) is unbounded; a bracket from the start does not exist when strong negative twist
+    makes the tip sections carry negative lift (a shorter B then gives more thrust). Where F has several roots
+    this finds the first one reached from C_T(B = 1). Points with C_T(B = 1) ≤ 0 keep it and B = 1, and the
+    caller refuses them, even where a shorter Betz blade would give positive thrust: Betz's lightly loaded
+    rotor (§2.4) starts from the whole blade's thrust.
     """
     ct, lam = _thrust_coefficient(rotor, collective, lam_c, whole_blade)
     if tip_model is TIP_LOSS_MODELS["none"][0]:
@@ -117,7 +120,11 @@ def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: Bla
             return b + fb, lam, tip, iteration  # the thrust of the blade with tip loss B(b)
         bracketed = fa * fb < 0.0
         secant = b - fb * (b - a) / np.where(fb == fa, 1.0, fb - fa)
-        c = np.where(bracketed, secant, b + fb)
+        # Outside a bracket: the secant's extrapolation while |F| falls (fixed-point steps alone converge only
+        # linearly, slowly where dC_T(B(c))/dc is near 1), at most ten fixed-point steps long; else one step.
+        reach = 10.0 * np.abs(fb)
+        extrapolated = b + np.clip(secant - b, -reach, reach)
+        c = np.where(bracketed, secant, np.where(np.abs(fb) < np.abs(fa), extrapolated, b + fb))
         fc, tip, lam = residual(c)
         crossed = fc * fb < 0.0
         keep = bracketed & ~crossed  # Illinois: keep the old end, halve its residual

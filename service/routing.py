@@ -26,6 +26,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.params import Query
 from fastapi.routing import APIRoute
 from pydantic import BaseModel, TypeAdapter, ValidationError
+from pydantic_core import PydanticUndefined
 
 from .errors import PROBLEM_RESPONSES
 
@@ -68,7 +69,13 @@ def _plan(endpoint: Callable[..., Any]) -> _Plan | None:
 
 def _plain_query(name: str, default: Any, annotation: Any) -> bool:
     """A query parameter the lean handler reads: declared with ``Query``, not renamed, and not repeated."""
-    return isinstance(default, Query) and default.alias in (None, name) and not _is_list(annotation)
+    return (
+        isinstance(default, Query)
+        and default.alias in (None, name)
+        and default.default is not PydanticUndefined  # required parameters and factories: FastAPI's handler
+        and default.default_factory is None
+        and not _is_list(annotation)
+    )
 
 
 def _is_list(annotation: Any) -> bool:

@@ -27,7 +27,9 @@ class ApiModel(BaseModel):
 
 
 class ResponseModel(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    """Base of every answer: a NaN or infinity can never reach the JSON (pydantic would write null)."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
 def _finite_number(value: Any, bounds: dict[str, float], where: str) -> float:

@@ -190,3 +190,40 @@ def test_a_failed_build_stores_nothing_and_zero_entries_disables():
     off = RotorCache(max_entries=0, max_bytes=100)
     off.get("k", lambda: "rotor")
     assert len(off) == 0
+
+
+async def test_signatures_the_lean_handler_cannot_serve_fall_back_to_fastapis():
+    """A required query parameter (found by a review: the lean path passed PydanticUndefined through) and a
+    route dependency both take FastAPI's own handler, which answers them as FastAPI does."""
+    from fastapi import Depends, FastAPI, Query
+
+    from service.routing import topic_router
+
+    router = topic_router("x", "/x")
+
+    @router.get("/required")
+    async def required(n: int = Query(..., ge=1)) -> dict:
+        return {"n": n}
+
+    @router.get("/depends", dependencies=[Depends(lambda: None)])
+    async def depends(n: int = Query(1)) -> dict:
+        return {"n": n}
+
+    assert _plan(required) is None
+    app = FastAPI()
+    app.include_router(router)
+    async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://t") as c:
+        assert (await c.get("/x/required")).status_code == 422
+        assert (await c.get("/x/required?n=3")).json() == {"n": 3}
+        assert (await c.get("/x/depends?n=2")).json() == {"n": 2}
+
+
+def test_an_answer_cannot_carry_a_nan():
+    """pydantic would serialise NaN as null, even in a non-nullable field; every response model refuses it."""
+    from pydantic import ValidationError
+
+    from service.schemas.common import AtmosphereOut
+
+    with pytest.raises(ValidationError):
+        AtmosphereOut(density=float("nan"), temperature=288.15, pressure=101325.0, speed_of_sound=340.3,
+                      density_altitude=0.0)

@@ -119,6 +119,34 @@ def test_betz_tip_loss_with_negative_lift_at_the_tip():
     assert ct > uniform_inflow_bet(rotor, OMEGA, RHO, collective=theta).thrust_coefficient
 
 
+def test_betz_tip_loss_converges_where_the_fixed_point_map_is_nearly_flat():
+    """One tapered, high-solidity blade with −60° of twist: C_T(B(c)) rises with c with a slope near 1 at the
+    root, so fixed-point steps crawl and never bracket it (an outside review found 422s at 2.1–2.2°). The
+    reference solves B = 1 − √(2C_T)/b, C_T = (a/2)∫₀^B σ(x)(θ(x)x² − λx)dx, λ = √(C_T/2) independently, by
+    scipy quad and brentq (first sign change of the residual above C_T = 0)."""
+    from scipy.integrate import quad
+    from scipy.optimize import brentq
+
+    radius, blades, twist = 5.0, 1, np.radians(-60.0)
+    chord = tapered_chord(4.0, 4.0)
+    rotor = Rotor(radius, blades, chord, linear_twist(twist), 0.0, LinearAirfoil(A, CONSTANT_DRAG))
+    for collective_deg in (2.1, 2.15, 2.2):
+        theta = np.radians(collective_deg)
+
+        def residual(ct, theta=theta):
+            tip, lam = 1 - np.sqrt(2 * ct) / blades, np.sqrt(ct / 2)
+            def integrand(x):
+                return blades * chord(x) / (np.pi * radius) * ((theta + twist * (x - 0.75)) * x**2 - lam * x)
+            return 0.5 * A * quad(integrand, 0.0, tip, epsabs=1e-15, epsrel=1e-13)[0] - ct
+
+        grid = np.geomspace(1e-9, 0.05, 400)
+        values = np.array([residual(c) for c in grid])
+        first = np.flatnonzero(np.sign(values[:-1]) != np.sign(values[1:]))[0]
+        expected = brentq(residual, grid[first], grid[first + 1], xtol=1e-16, rtol=1e-13)
+        r = uniform_inflow_bet(rotor, 20.0, RHO, collective=theta, tip_loss="betz")
+        assert r.thrust_coefficient == pytest.approx(expected, rel=1e-9)
+
+
 def test_root_cutout_profile_torque():
     r = uniform_inflow_bet(make_rotor(root_cutout=0.2), OMEGA, RHO, collective=np.radians(8.0))
     assert r.profile_power / (RHO * np.pi * RADIUS**2 * (OMEGA * RADIUS) ** 3) == pytest.approx(
