@@ -9,7 +9,6 @@ is bounded by entries and by the bytes its rotors hold (their numpy tables, esti
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import threading
 from collections import OrderedDict
@@ -30,15 +29,22 @@ def rotor_key(spec: BaseModel, airfoils: dict[str, BaseModel] | None) -> str:
     return spec.model_dump_json() + "".join(named)
 
 
-def footprint(value) -> int:
-    """Approximate bytes an engine object holds: its numpy arrays, walked through dataclasses, tuples and lists,
-    plus a small allowance per other value."""
+def footprint(value, seen: set[int] | None = None) -> int:
+    """Approximate bytes an engine object holds: its numpy arrays, walked through object attributes (dataclass
+    fields, and helpers such as scipy's interpolators), tuples, lists and dicts, each object counted once; plus a
+    small allowance per other value."""
+    seen = set() if seen is None else seen
+    if id(value) in seen:
+        return 0
+    seen.add(id(value))
     if isinstance(value, np.ndarray):
         return value.nbytes
-    if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        return 64 + sum(footprint(getattr(value, field.name)) for field in dataclasses.fields(value))
     if isinstance(value, tuple | list):
-        return 64 + sum(footprint(item) for item in value)
+        return 64 + sum(footprint(item, seen) for item in value)
+    if isinstance(value, dict):
+        return 64 + sum(footprint(item, seen) for item in value.values())
+    if hasattr(value, "__dict__") and not isinstance(value, type):
+        return 64 + sum(footprint(item, seen) for item in vars(value).values())
     return 32
 
 

@@ -172,8 +172,9 @@ def test_the_budget_counts_the_tables_a_rotor_holds():
     from rotor_engine.rotor import Rotor, Tabulated, linear_twist
     from service.rotor_cache import footprint
 
-    table = np.zeros((400, 99))
-    assert footprint((table, [table, 1.0])) >= 2 * table.nbytes
+    table, other = np.zeros((400, 99)), np.ones((400, 99))
+    assert footprint((table, [other, 1.0])) >= 2 * table.nbytes
+    assert footprint((table, [table])) < 2 * table.nbytes  # one array held twice is counted once
     rotor = Rotor(8.0, 4, Tabulated((0.0, 1.0), (0.5, 0.4)), linear_twist(0.0), 0.0, LinearAirfoil())
     assert 0 < footprint(rotor) < 10_000
 
