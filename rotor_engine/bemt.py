@@ -39,6 +39,7 @@ from .errors import (
     offending_indices,
     require,
 )
+from .momentum import dimensional_totals
 from .rotor import Rotor
 
 #: Floor on |λ| in the tip-loss exponent and on denominators, so nothing divides by zero [-].
@@ -595,8 +596,6 @@ def _result(s: _Setup, raw, air_density, on_failure) -> BemtResult:
     cp_ideal = ct * lam_mom  # C_T^1.5/√2 in hover, Eq. (2.2.21)
     cpc = lam_c * ct
     cq = raw["cq"]
-    dynamic = air_density * s.rotor.disk_area * s.tip_speed**2  # ρA(ΩR)²
-    power_scale = dynamic * s.tip_speed
     sigma_mean = s.solidity
     shape = lam.shape
     stalled = raw["stalled"]
@@ -644,12 +643,7 @@ def _result(s: _Setup, raw, air_density, on_failure) -> BemtResult:
         induced_power_factor=raw["cpi"] / (ct * (lam_mom - lam_c)),
         inflow_ratio=2.0 * ((lam * x) @ w) / (1.0 - x0**2),
         ct_over_sigma=ct / sigma_mean,
-        thrust=ct * dynamic,
-        torque=cq * dynamic * s.rotor.radius,
-        power=cq * power_scale,
-        induced_power=raw["cpi"] * power_scale,
-        climb_power=cpc * power_scale,
-        profile_power=raw["cp0"] * power_scale,
+        **dimensional_totals(ct, cq, raw["cpi"], raw["cp0"], cpc, air_density, s.rotor.radius, s.tip_speed),
         converged=converged,
         iterations=raw["iterations"],
         residual=raw["residual"],

@@ -84,6 +84,7 @@ from .errors import (
     offending_indices,
     require,
 )
+from .momentum import dimensional_totals
 from .rotor import Rotor
 
 #: Floor on |λ| in the tip-loss exponent and on λ_h in ratios, so nothing divides by zero [-].
@@ -739,8 +740,6 @@ def bemt_descent(
             parameter="collective", indices=bad)
     ct, cq = raw["ct"], raw["cq"]
     lam_h, curve, net = _disk_state(ctx, raw)
-    dynamic = air_density * rotor.disk_area * tip_speed**2  # ρA(ΩR)²
-    power_scale = dynamic * tip_speed
     warnings = _station_warnings(ctx, raw)
     if np.any(ct <= 0.0):
         warnings.append(f"total thrust not positive (C_T <= 0) at operating point(s) {offending_indices(ct <= 0.0)}: "
@@ -760,12 +759,7 @@ def bemt_descent(
         profile_power_coefficient=raw["cp0"],
         inflow_ratio=raw["mean_inflow"],
         ct_over_sigma=ct / ctx.solidity,
-        thrust=ct * dynamic,
-        torque=cq * dynamic * rotor.radius,
-        power=cq * power_scale,
-        induced_power=raw["cpi"] * power_scale,
-        climb_power=raw["cpc"] * power_scale,
-        profile_power=raw["cp0"] * power_scale,
+        **dimensional_totals(ct, cq, raw["cpi"], raw["cp0"], raw["cpc"], air_density, rotor.radius, tip_speed),
         hover_induced_velocity=lam_h * tip_speed,  # Eq. (1.1.8)
         climb_ratio=curve.climb_ratio,
         net_inflow_ratio=net,

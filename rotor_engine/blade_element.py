@@ -18,6 +18,7 @@ import numpy as np
 
 from .airfoil import section_drag_coefficient, zero_lift_angle
 from .errors import ConvergenceError, OutsideValidityError, RotorEngineError, require
+from .momentum import dimensional_totals
 from .operating import broadcast
 from .rotor import BladeMoments, Rotor, blade_moments
 
@@ -207,7 +208,7 @@ def uniform_inflow_bet(
         require(np.abs(collective) <= MAX_COLLECTIVE, OutsideValidityError,
                 f"the thrust needs a collective beyond {np.degrees(MAX_COLLECTIVE):.0f} deg: outside small-angle "
                 "blade element theory (and far past stall)", parameter=name)
-    return _performance(rotor, ct, lam, lam_c, collective, tip, dynamic, tip_speed, induced_power_factor,
+    return _performance(rotor, ct, lam, lam_c, collective, tip, air_density, tip_speed, induced_power_factor,
                         iterations, whole_blade)
 
 
@@ -219,7 +220,7 @@ def mean_stall_warnings(rotor: Rotor, mean_alpha) -> list[str]:
     return []
 
 
-def _performance(rotor, ct, lam, lam_c, collective, tip, dynamic, tip_speed, kappa, iterations, whole_blade):
+def _performance(rotor, ct, lam, lam_c, collective, tip, air_density, tip_speed, kappa, iterations, whole_blade):
     """Torque, power, FM and dimensional results from the solved C_T and λ, Eqs. (2.2.17)–(2.2.26)."""
     a = rotor.airfoil.lift_curve_slope
     sigma = rotor.solidity
@@ -234,7 +235,6 @@ def _performance(rotor, ct, lam, lam_c, collective, tip, dynamic, tip_speed, kap
     cqi = kappa * lam_i * ct  # induced torque λ_i C_T (2.2.18), times κ
     cqc = lam_c * ct  # climb torque
     cq = cqi + cqc + cq0  # Eq. (2.2.17); C_P = C_Q, Eq. (2.2.20)
-    power_scale = dynamic * tip_speed
     warnings = mean_stall_warnings(rotor, mean_alpha)
     return BladeElementResult(
         thrust_coefficient=ct,
@@ -250,12 +250,7 @@ def _performance(rotor, ct, lam, lam_c, collective, tip, dynamic, tip_speed, kap
         profile_drag_coefficient=cd0,
         figure_of_merit=lam * ct / cq,  # Eq. (2.2.26) in hover: (C_T^1.5/√2)/C_Q
         induced_velocity=lam_i * tip_speed,
-        thrust=ct * dynamic,
-        torque=cq * dynamic * rotor.radius,
-        power=cq * power_scale,
-        induced_power=cqi * power_scale,
-        climb_power=cqc * power_scale,
-        profile_power=cq0 * power_scale,
+        **dimensional_totals(ct, cq, cqi, cq0, cqc, air_density, rotor.radius, tip_speed),
         solidity=sigma,
         iterations=iterations,
         warnings=tuple(warnings),

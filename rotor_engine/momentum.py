@@ -38,6 +38,25 @@ def thrust_coefficient(thrust, rotor_radius, omega, air_density):
     return np.asarray(thrust, dtype=float) / (air_density * np.pi * rotor_radius**2 * (omega * rotor_radius) ** 2)
 
 
+def dimensional_totals(ct, cq, induced, profile, climb, air_density, rotor_radius, tip_speed) -> dict:
+    """Rotor totals from coefficients on disk area and tip speed (notes §2.2): thrust T = C_T ρA(ΩR)² [N],
+    torque Q = C_Q ρA(ΩR)²R [N m], and power, induced, profile and climb power C_P ρA(ΩR)³ [W], with C_P = C_Q
+    (Eq. 2.2.20) split as in Eq. (2.2.17). ``climb`` None (a hover-only analysis) leaves out climb_power.
+    ρ [kg/m^3], R [m], ΩR [m/s]; the coefficients broadcast."""
+    dynamic = air_density * (np.pi * rotor_radius**2) * tip_speed**2  # ρA(ΩR)²
+    power_scale = dynamic * tip_speed
+    totals = {
+        "thrust": ct * dynamic,
+        "torque": cq * dynamic * rotor_radius,
+        "power": cq * power_scale,
+        "induced_power": induced * power_scale,
+        "profile_power": profile * power_scale,
+    }
+    if climb is not None:
+        totals["climb_power"] = climb * power_scale
+    return totals
+
+
 def climb_induced_velocity_ratio(climb_ratio):
     """Induced velocity in climb v/v_h for x = V_c/v_h ≥ 0, from T = 2ρA(V_c + v)v, Eq. (2.3.32).
 

@@ -34,6 +34,7 @@ from scipy.optimize import minimize_scalar
 
 from .airfoil import Airfoil, LinearAirfoil
 from .errors import OutsideValidityError, RotorEngineError, require
+from .momentum import dimensional_totals
 from .rotor import REFERENCE_STATION, Rotor, Tabulated
 
 #: Pitch above which the small-angle assumption (φ = λ/x ≪ 1) is flagged [rad] (20°).
@@ -300,7 +301,6 @@ def optimum_rotor(
         warnings.append(
             f"the pitch at the root cut-out exceeds {np.degrees(PITCH_WARNING_ANGLE):.0f} deg: the small-angle "
             "inflow (phi = lambda/x) of the design degrades inboard; consider a larger root cut-out")
-    power_scale = dynamic * tip_speed
     return OptimumRotorDesign(
         stations=x,
         chord=chord,
@@ -324,11 +324,7 @@ def optimum_rotor(
         torque_coefficient=cq,
         power_coefficient=cq,
         figure_of_merit=ct**1.5 / np.sqrt(2.0) / cq,  # Eq. (2.2.26)
-        thrust=ct * dynamic,
-        torque=cq * dynamic * R,
-        power=cq * power_scale,
-        induced_power=cqi * power_scale,
-        profile_power=cq0 * power_scale,
+        **dimensional_totals(ct, cq, cqi, cq0, None, air_density, R, tip_speed),
         blade_count=b,
         rotor_radius=R,
         tip_speed=float(tip_speed),

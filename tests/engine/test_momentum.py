@@ -8,7 +8,12 @@ import numpy as np
 import pytest
 
 from rotor_engine.errors import OutsideValidityError
-from rotor_engine.momentum import axial_momentum, climb_induced_velocity_ratio, hover_induced_velocity
+from rotor_engine.momentum import (
+    axial_momentum,
+    climb_induced_velocity_ratio,
+    dimensional_totals,
+    hover_induced_velocity,
+)
 
 
 def test_issue_worked_example_hover_induced_velocity():
@@ -65,3 +70,17 @@ def test_descent_is_outside_climb_momentum_theory():
     with pytest.raises(OutsideValidityError, match="climb_rate >= 0") as info:
         axial_momentum([1e4, 1e4], 4.0, 1.225, climb_rate=[1.0, -1.0])
     assert info.value.indices == [1]
+
+
+def test_dimensional_totals_follow_the_coefficient_definitions():
+    """T = C_T ρπR²(ΩR)², Q = C_Q ρπR²(ΩR)²R, P = C_P ρπR²(ΩR)³ with C_P = C_Q (notes §2.2, Eq. 2.2.20), by hand
+    for ρ = 1.225 kg/m³, R = 8 m, ΩR = 200 m/s (ρπR²(ΩR)² = 9,852,034.56 N)."""
+    force = 1.225 * np.pi * 64.0 * 40_000.0
+    totals = dimensional_totals(0.004, 0.0003, 0.0002, 0.00007, 0.00003, 1.225, 8.0, 200.0)
+    assert force == pytest.approx(9_852_034.56, rel=1e-9)
+    assert totals["thrust"] == pytest.approx(0.004 * force, rel=1e-14)
+    assert totals["torque"] == pytest.approx(0.0003 * force * 8.0, rel=1e-14)
+    assert totals["power"] == pytest.approx(0.0003 * force * 200.0, rel=1e-14)
+    parts = totals["induced_power"] + totals["profile_power"] + totals["climb_power"]
+    assert parts == pytest.approx(totals["power"], rel=1e-12)  # Eq. (2.2.17): the parts add up
+    assert "climb_power" not in dimensional_totals(0.004, 0.0003, 0.0002, 0.0001, None, 1.225, 8.0, 200.0)
