@@ -59,8 +59,13 @@ _ROTOR_COEFFICIENTS = {
     "cq": ("torque_coefficient", 1.0),
     "cp": ("power_coefficient", 1.0),
 }
+#: Rotor totals (momentum.dimensional_totals), shared likewise.
+_ROTOR_TOTALS = {
+    name: (name, 1.0) for name in ("thrust", "torque", "power", "induced_power", "climb_power", "profile_power")
+}
 _BET_FIELDS = {
     **_ROTOR_COEFFICIENTS,
+    **_ROTOR_TOTALS,
     "mean_angle_of_attack": ("mean_angle_of_attack", _DEG),
     **{
         name: (name, 1.0)
@@ -71,12 +76,6 @@ _BET_FIELDS = {
             "inflow_ratio",
             "induced_velocity",
             "tip_loss_factor",
-            "thrust",
-            "torque",
-            "power",
-            "induced_power",
-            "climb_power",
-            "profile_power",
             "figure_of_merit",
         )
     },
@@ -299,20 +298,8 @@ TRIM_SOLVES = 20
 
 _BEMT_TOTALS = {
     **_ROTOR_COEFFICIENTS,
-    **{
-        name: (name, 1.0)
-        for name in (
-            "ct_over_sigma",
-            "inflow_ratio",
-            "thrust",
-            "torque",
-            "power",
-            "induced_power",
-            "climb_power",
-            "profile_power",
-            "residual",
-        )
-    },
+    **_ROTOR_TOTALS,
+    **{name: (name, 1.0) for name in ("ct_over_sigma", "inflow_ratio", "residual")},
 }
 _BEMT_IDEAL = {name: (name, 1.0) for name in ("figure_of_merit", "induced_power_factor")}
 _BEMT_DISTRIBUTION = {
