@@ -72,8 +72,7 @@ def _plain_query(name: str, default: Any, annotation: Any) -> bool:
     return (
         isinstance(default, Query)
         and default.alias in (None, name)
-        and default.default is not PydanticUndefined  # required parameters and factories: FastAPI's handler
-        and default.default_factory is None
+        and default.default is not PydanticUndefined  # required, or a default_factory: FastAPI's handler
         and not _is_list(annotation)
     )
 
@@ -98,7 +97,7 @@ class ModelRoute(APIRoute):
         if plan is None or self.dependencies or not inspect.iscoroutinefunction(self.endpoint):
             return super().get_route_handler()
         endpoint, status_code = self.endpoint, self.status_code or 200
-        serialise = TypeAdapter(self.response_model).dump_json if self.response_model else None
+        serialise = TypeAdapter(self.response_model or Any).dump_json
 
         async def handler(request: Request) -> Response:
             arguments: dict[str, Any] = {}
@@ -128,8 +127,7 @@ class ModelRoute(APIRoute):
             result = await endpoint(**arguments)
             if isinstance(result, Response):
                 return result
-            content = serialise(result) if serialise else TypeAdapter(Any).dump_json(result)
-            return Response(content, status_code=status_code, media_type="application/json")
+            return Response(serialise(result), status_code=status_code, media_type="application/json")
 
         return handler
 
