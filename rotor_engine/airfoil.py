@@ -31,6 +31,7 @@ import numpy as np
 from scipy.interpolate import RegularGridInterpolator
 
 from .errors import OutsideValidityError, RotorEngineError, offending_indices
+from .operating import as_float
 
 #: The notes' profile-drag polynomial C_d0 = δ0 + δ1 α + δ2 α² (α in rad), Eq. (2.2.27).
 NOTES_DRAG_COEFFICIENTS = (0.0081, -0.0216, 0.4)
@@ -235,7 +236,7 @@ class LinearAirfoil:
     def lift_coefficient(self, alpha, mach=None, x=None):
         """C_l = a(α − α0)/β, clipped at ±C_l,max [-], Eq. (2.1.4) extended; ``alpha`` [rad], ``mach`` [-];
         ``x`` is ignored (the same section everywhere)."""
-        alpha = np.asarray(alpha, dtype=float)
+        alpha = as_float(alpha)
         if self.zero_lift_angle == 0.0 and self.max_lift_coefficient is None and not self.prandtl_glauert:
             return self.lift_curve_slope * alpha  # Eq. (2.1.4)
         cl = self.lift_curve_slope * (alpha - self.zero_lift_angle)  # Eq. (2.1.4) with α0
@@ -248,7 +249,7 @@ class LinearAirfoil:
     def drag_coefficient(self, alpha, mach=None, x=None):
         """C_d0 = δ0 + δ1α + δ2α² [-], Eq. (2.1.6); ``alpha`` [rad]; ``mach`` and ``x`` are ignored."""
         d0, d1, d2 = self.drag_coefficients
-        alpha = np.asarray(alpha, dtype=float)
+        alpha = as_float(alpha)
         return d0 + d1 * alpha + d2 * alpha**2  # Eq. (2.1.6)
 
     def out_of_range(self, alpha, mach=None, x=None) -> np.ndarray:

@@ -19,12 +19,12 @@ import numpy as np
 from .airfoil import section_drag_coefficient, zero_lift_angle
 from .errors import ConvergenceError, OutsideValidityError, RotorEngineError, require
 from .momentum import dimensional_totals
-from .operating import broadcast
+from .operating import as_float, broadcast, ones_like
 from .rotor import BladeMoments, Rotor, blade_moments
 
 #: Tip-loss models of uniform-inflow BET: name → (effective radius B(C_T, b), description).
 TIP_LOSS_MODELS: dict[str, tuple[Callable[[np.ndarray, int], np.ndarray], str]] = {
-    "none": (lambda ct, b: np.ones_like(ct), "no tip loss, B = 1"),
+    "none": (lambda ct, b: ones_like(ct), "no tip loss, B = 1"),
     "betz": (
         lambda ct, b: 1.0 - np.sqrt(2.0 * np.maximum(ct, 0.0)) / b,
         "Betz effective radius B = 1 - sqrt(2 C_T)/b, notes §2.4 (lightly loaded rotors)",
@@ -106,7 +106,7 @@ def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: Bla
     """
     ct, lam = _thrust_coefficient(rotor, collective, lam_c, whole_blade)
     if tip_model is TIP_LOSS_MODELS["none"][0]:
-        return ct, lam, np.ones_like(ct), 0
+        return ct, lam, ones_like(ct), 0
 
     def residual(c):
         tip = tip_model(c, rotor.blade_count)
@@ -183,7 +183,7 @@ def uniform_inflow_bet(
         raise OutsideValidityError("induced power factor must be >= 1", parameter="induced_power_factor")
     tip_speed = omega * rotor.radius
     dynamic = air_density * rotor.disk_area * tip_speed**2  # ρA(ΩR)²
-    climb_rate = np.asarray(climb_rate, dtype=float)
+    climb_rate = as_float(climb_rate)
     require(climb_rate >= 0, OutsideValidityError, "uniform BET here covers hover and climb (climb_rate >= 0)",
             parameter="climb_rate")
     tip_model = TIP_LOSS_MODELS[tip_loss][0]

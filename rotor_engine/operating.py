@@ -10,9 +10,22 @@ from __future__ import annotations
 import numpy as np
 
 
+def as_float(value):
+    """``value`` as float: a numpy scalar for a single number, else a float array."""
+    if isinstance(value, float | int):  # a Python or numpy scalar (np.float64 is a float)
+        return np.float64(value)
+    array = np.asarray(value, dtype=float)
+    return array[()] if array.ndim == 0 else array
+
+
 def broadcast(*values) -> tuple:
     """The values as float arrays broadcast to one shape; numpy scalars when that shape is ``()``."""
-    arrays = [np.asarray(v, dtype=float) for v in values]
-    if all(a.ndim == 0 for a in arrays):
-        return tuple(a[()] for a in arrays)
-    return tuple(np.broadcast_arrays(*arrays))
+    values = [as_float(v) for v in values]
+    if all(isinstance(v, np.float64) for v in values):
+        return tuple(values)
+    return tuple(np.broadcast_arrays(*values))
+
+
+def ones_like(value):
+    """1.0 in the shape of ``value``: a numpy scalar for a single point."""
+    return np.ones_like(value) if isinstance(value, np.ndarray) and value.ndim else np.float64(1.0)
