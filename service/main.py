@@ -15,7 +15,7 @@ from . import units
 from .config import Settings, get_settings
 from .errors import install_handlers
 from .examples import add_to_openapi
-from .middleware import BodyGuardMiddleware, Metrics, RequestContextMiddleware
+from .middleware import BodyGuardMiddleware, Lifecycle, Metrics, RequestContextMiddleware
 from .rotor_cache import RotorCache
 from .routers import airfoils, axial, descent, design, ground_effect, health
 from .routing import operation_id
@@ -54,9 +54,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
-        app.state.ready = True
+        app.state.lifecycle.ready = True
         yield
-        app.state.ready = False
+        app.state.lifecycle.ready = False
 
     app = FastAPIOffline(
         title="Rotor aeromechanics service",
@@ -65,21 +65,24 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         generate_unique_id_function=operation_id,
         lifespan=lifespan,
     )
-    app.state.ready = True
-    app.state.draining = False
+    app.state.lifecycle = Lifecycle()
     app.state.metrics = Metrics()
     app.state.settings = settings
     app.state.rotors = RotorCache(settings.rotor_cache_entries, settings.rotor_cache_bytes)
     install_handlers(app)
-    for router in (health.router, axial.router, descent.router, ground_effect.router, design.router, airfoils.router):
-        # The routes join the app's own list: FastAPI matches an included router's routes twice per request.
-        app.router.routes.extend(router.routes)
+    # The routes join the app's own list (FastAPI matches an included router's routes twice per request), ahead of
+    # the documentation routes: the router tries its routes in turn, and the API's are the ones asked for most.
+    app.router.routes[:0] = [
+        route
+        for router in (health.router, axial.router, descent.router, ground_effect.router, design.router, airfoils.router)
+        for route in router.routes
+    ]
     app.add_middleware(BodyGuardMiddleware, max_body_bytes=settings.max_body_bytes)
     if settings.cors_origins:
         app.add_middleware(
             CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["GET", "POST"], allow_headers=["*"]
         )
-    app.add_middleware(RequestContextMiddleware, metrics=app.state.metrics)
+    app.add_middleware(RequestContextMiddleware, metrics=app.state.metrics, lifecycle=app.state.lifecycle)
 
     def openapi() -> dict:
         if app.openapi_schema is None:

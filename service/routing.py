@@ -25,6 +25,9 @@ from fastapi import APIRouter, Request, Response
 from fastapi.exceptions import RequestValidationError
 from fastapi.params import Query
 from fastapi.routing import APIRoute
+from starlette._utils import get_route_path
+from starlette.routing import Match
+from starlette.types import Scope
 from pydantic import BaseModel, TypeAdapter, ValidationError
 from pydantic_core import PydanticUndefined
 
@@ -91,6 +94,13 @@ class ModelRoute(APIRoute):
     """An ``APIRoute`` whose handler validates the body with ``model_validate_json`` and serialises the endpoint's
     response model without re-validating it. Validation errors are raised as ``RequestValidationError`` with the
     locations FastAPI gives them (``body`` or ``query`` first), so the one error mapping still applies."""
+
+    def matches(self, scope: Scope) -> tuple[Match, Scope]:
+        """As ``APIRoute.matches``, with a string comparison first for a path without parameters: the app's router
+        tries its routes in turn, and the full match (a regular expression) costs about a microsecond a route."""
+        if not self.param_convertors and scope["type"] == "http" and get_route_path(scope) != self.path:
+            return Match.NONE, {}
+        return super().matches(scope)
 
     def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
         plan = _plan(self.endpoint)
