@@ -28,8 +28,8 @@ class DrainingServer(uvicorn.Server):
             super().handle_exit(sig, frame)
             return
         self._draining = True
-        self._app.state.ready = False
-        self._app.state.draining = True
+        self._app.state.lifecycle.ready = False
+        self._app.state.lifecycle.draining = True
         timer = threading.Timer(self._drain_seconds, super().handle_exit, (sig, frame))
         timer.daemon = True
         timer.start()

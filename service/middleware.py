@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import logging
+import os
 import re
 import time
-import uuid
+from dataclasses import dataclass
 
 from prometheus_client import CollectorRegistry, Counter, Histogram
 from starlette.requests import Request
@@ -18,10 +19,13 @@ _SAFE_REQUEST_ID = re.compile(r"^[A-Za-z0-9._:-]{1,128}$")
 _BODY_METHODS = {"POST", "PUT", "PATCH"}
 
 
-def draining(scope: Scope) -> bool:
-    """Whether the app is draining before shutdown (set by ``python -m service`` on SIGTERM)."""
-    app = scope.get("app")
-    return bool(app is not None and getattr(app.state, "draining", False))
+@dataclass
+class Lifecycle:
+    """Where the app is in its life: ``ready`` to serve (/readyz), or ``draining`` before shutdown, when every
+    response asks the client to close its connection (set by ``python -m service`` on SIGTERM)."""
+
+    ready: bool = True
+    draining: bool = False
 
 
 class Metrics:
@@ -54,15 +58,15 @@ class Metrics:
 class RequestContextMiddleware:
     """Assigns a request id, times the request, logs it as JSON and records the metrics."""
 
-    def __init__(self, app: ASGIApp, metrics: Metrics) -> None:
-        self.app, self.metrics = app, metrics
+    def __init__(self, app: ASGIApp, metrics: Metrics, lifecycle: Lifecycle) -> None:
+        self.app, self.metrics, self.lifecycle = app, metrics, lifecycle
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
         incoming = dict(scope["headers"]).get(b"x-request-id", b"").decode("latin-1")
-        request_id = incoming if _SAFE_REQUEST_ID.match(incoming) else uuid.uuid4().hex
+        request_id = incoming if _SAFE_REQUEST_ID.match(incoming) else os.urandom(16).hex()  # uuid4's bits, 4x faster
         scope.setdefault("state", {})["request_id"] = request_id
         status = 500
         start = time.perf_counter()
@@ -73,7 +77,7 @@ class RequestContextMiddleware:
                 status = message["status"]
                 headers = message.setdefault("headers", [])
                 headers.append((b"x-request-id", request_id.encode()))
-                if draining(scope):  # shutting down: let the client close this connection after the answer
+                if self.lifecycle.draining:  # shutting down: let the client close this connection after the answer
                     headers.append((b"connection", b"close"))
             await send(message)
 

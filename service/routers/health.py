@@ -27,7 +27,7 @@ async def livez() -> Health:
     responses={503: {"model": Health, "description": "Not ready"}},
 )
 async def readyz(request: Request, response: Response) -> Health:
-    if not request.app.state.ready:
+    if not request.app.state.lifecycle.ready:
         response.status_code = 503
         return Health(status="unavailable")
     return Health(status="ok")
