@@ -193,15 +193,16 @@ def fields(result, sweep: bool, mapping: dict[str, tuple[str, float]], squeeze: 
             for name, (attribute, scale) in mapping.items()
         }
     values = {name: _first(getattr(result, attribute)) * scale for name, (attribute, scale) in mapping.items()}
-    bad = next((name for name, value in values.items() if not math.isfinite(value)), None)
-    if bad is not None:
-        per_point(np.nan, False, name=bad)
+    if not math.isfinite(sum(values.values())):  # a NaN or infinity somewhere (or a harmless overflow of the sum)
+        bad = next((name for name, value in values.items() if not math.isfinite(value)), None)
+        if bad is not None:
+            per_point(np.nan, False, name=bad)
     return values
 
 
 def _first(value) -> float:
-    """The first element of an engine value (a single point comes as a 0-d or a length-1 array)."""
-    return float(value.flat[0]) if isinstance(value, np.ndarray) else float(value)
+    """The first element of an engine value (a single point comes as a number, or a 0-d or length-1 array)."""
+    return float(value) if type(value) is not np.ndarray else float(value.flat[0])
 
 
 def nullable(values, sweep: bool, defined):

@@ -3,16 +3,15 @@
 Building a rotor converts its block, parses its airfoil tables (milliseconds for a C81 table) and, on first
 use, evaluates the blade's solidity moments (about 30 µs for a linear blade, most of a single-point
 blade-element analysis). Engine rotors are immutable, so sharing one between requests cannot change an answer:
-the key is the whole validated rotor block and the airfoils map it may reference, as canonical JSON. The cache
+the key is the whole validated rotor block and the airfoils map it may reference, frozen into tuples. The cache
 is bounded by entries and by the bytes its rotors hold (their numpy tables, estimated by :func:`footprint`).
 """
 
 from __future__ import annotations
 
-import json
 import threading
 from collections import OrderedDict
-from collections.abc import Callable
+from collections.abc import Callable, Hashable
 
 import numpy as np
 from fastapi import Request
@@ -21,12 +20,37 @@ from pydantic import BaseModel
 from rotor_engine.rotor import Rotor
 
 
-def rotor_key(spec: BaseModel, airfoils: dict[str, BaseModel] | None) -> str:
-    """Canonical text of everything a rotor is built from: its block and the request's named airfoils. Each part
-    is a JSON value (names as JSON strings), so the text parses back one way only: two keys are equal only when
-    the blocks and maps are."""
-    named = (f"|{json.dumps(name)}={airfoil.model_dump_json()}" for name, airfoil in sorted((airfoils or {}).items()))
-    return spec.model_dump_json() + "".join(named)
+#: Values a rotor block holds that stand for themselves in a key (the schema has fixed their types).
+_ATOMS = frozenset({float, int, str, bool, type(None)})
+
+
+def rotor_key(spec: BaseModel, airfoils: dict[str, BaseModel] | None) -> tuple:
+    """Everything a rotor is built from, as a hashable value: its block and the request's named airfoils. A model
+    becomes its class and its field values in declaration order, a list a tuple; so two keys are equal only when
+    the validated blocks and maps are (field by field, with the types the schema gave them)."""
+    return _frozen(spec), tuple((name, _frozen(airfoil)) for name, airfoil in sorted((airfoils or {}).items()))
+
+
+def _frozen(value):
+    if type(value) in _ATOMS:
+        return value
+    if isinstance(value, BaseModel):
+        return (type(value), *(v if type(v) in _ATOMS else _frozen(v) for v in value.__dict__.values()))
+    if isinstance(value, list | tuple):
+        return tuple(_frozen(v) for v in value)
+    if isinstance(value, dict):
+        return tuple((k, _frozen(v)) for k, v in value.items())
+    hash(value)  # anything else must stand for itself (an enum member, say); a TypeError otherwise
+    return value
+
+
+def key_bytes(key) -> int:
+    """Approximate bytes of a key: its text, 8 per other value."""
+    if isinstance(key, str):
+        return len(key.encode())
+    if isinstance(key, tuple):
+        return sum(key_bytes(item) for item in key)
+    return 8
 
 
 def footprint(value, seen: set[int] | None = None) -> int:
@@ -54,7 +78,7 @@ class RotorCache:
 
     def __init__(self, max_entries: int, max_bytes: int) -> None:
         self.max_entries, self.max_bytes = max_entries, max_bytes
-        self._rotors: OrderedDict[str, tuple[Rotor, int]] = OrderedDict()
+        self._rotors: OrderedDict[Hashable, tuple[Rotor, int]] = OrderedDict()
         self._bytes = 0
         self._lock = threading.Lock()
 
@@ -66,7 +90,7 @@ class RotorCache:
         """Bytes held by the cached rotors and their keys (estimated)."""
         return self._bytes
 
-    def get(self, key: str, build: Callable[[], Rotor]) -> Rotor:
+    def get(self, key: Hashable, build: Callable[[], Rotor]) -> Rotor:
         """The rotor stored under ``key``, or ``build()`` stored under it (a build that raises stores nothing; one
         larger than the whole budget is returned without being stored)."""
         with self._lock:
@@ -75,7 +99,7 @@ class RotorCache:
                 self._rotors.move_to_end(key)
                 return hit[0]
         rotor = build()  # outside the lock: a slow table parse must not hold up other requests
-        size = len(key.encode()) + footprint(rotor)
+        size = key_bytes(key) + footprint(rotor)
         if not self.max_entries or size > self.max_bytes:
             return rotor
         with self._lock:

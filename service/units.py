@@ -156,33 +156,40 @@ def absolute_temperature(value: Any) -> Any:
 
 def units_map(model: Any, prefix: str = "") -> dict[str, str]:
     """The SI units map of a response model (the same paths as :func:`express`), without dumping it."""
-    units: dict[str, str] = {}
-    for key, unit in _unit_plan(type(model)):
-        value = getattr(model, key)
-        if value is None:
-            continue
-        if unit is not None:
+    always, optional, nested = _unit_plan(type(model), prefix)
+    units = dict(always)
+    for key, unit in optional:
+        if getattr(model, key) is not None:
             units[f"{prefix}{key}"] = unit
-            continue
-        for item in value if isinstance(value, list) else (value,):
+    for key in nested:
+        value = getattr(model, key)
+        for item in value if isinstance(value, list) else () if value is None else (value,):
             if isinstance(item, BaseModel):
                 units.update(units_map(item, f"{prefix}{key}."))
     return units
 
 
 @cache
-def _unit_plan(model_class: type[BaseModel]) -> tuple[tuple[str, str | None], ...]:
-    """A response model class's fields that enter its units map, in order: (name, SI unit) for a dimensional
-    field, (name, None) for one that may hold models."""
-    plan = []
+def _unit_plan(model_class: type[BaseModel], prefix: str) -> tuple[dict[str, str], tuple, tuple]:
+    """A response model class's fields that enter its units map, in order: ``{path: SI unit}`` of the dimensional
+    fields that cannot be None, (name, SI unit) of those that may be, and the names of fields that may hold
+    models."""
+    always, optional, nested = {}, [], []
     for key, field in model_class.model_fields.items():
         if key in SI_ONLY_BLOCKS or key in ("units", "models", "warnings"):
             continue
         if _holds_models(field.annotation):
-            plan.append((key, None))
+            nested.append(key)
         elif key in OUTPUT_UNITS:
-            plan.append((key, OUTPUT_UNITS[key]))
-    return tuple(plan)
+            if _admits_none(field.annotation):
+                optional.append((key, OUTPUT_UNITS[key]))
+            else:
+                always[f"{prefix}{key}"] = OUTPUT_UNITS[key]
+    return always, tuple(optional), tuple(nested)
+
+
+def _admits_none(annotation: Any) -> bool:
+    return annotation is None or annotation is type(None) or any(_admits_none(a) for a in get_args(annotation))
 
 
 def _holds_models(annotation: Any) -> bool:

@@ -4,6 +4,7 @@ with units) and operating-variable sweeps."""
 from __future__ import annotations
 
 import math
+import operator
 from typing import Annotated, Any
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, PlainValidator, WithJsonSchema
@@ -32,6 +33,14 @@ class ResponseModel(BaseModel):
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
+_BOUND_CHECKS = {
+    "minimum": (operator.ge, ">="),
+    "exclusiveMinimum": (operator.gt, ">"),
+    "maximum": (operator.le, "<="),
+    "exclusiveMaximum": (operator.lt, "<"),
+}
+
+
 def _finite_number(value: Any, bounds: dict[str, float], where: str) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise PydanticCustomError("number_type", "{where}must be a number", {"where": where})
@@ -41,14 +50,8 @@ def _finite_number(value: Any, bounds: dict[str, float], where: str) -> float:
         value = math.inf
     if not math.isfinite(value):
         raise PydanticCustomError("finite_number", "{where}must be a finite number", {"where": where})
-    checks = {
-        "minimum": (lambda v, b: v >= b, ">="),
-        "exclusiveMinimum": (lambda v, b: v > b, ">"),
-        "maximum": (lambda v, b: v <= b, "<="),
-        "exclusiveMaximum": (lambda v, b: v < b, "<"),
-    }
     for key, bound in bounds.items():
-        holds, symbol = checks[key]
+        holds, symbol = _BOUND_CHECKS[key]
         if not holds(value, bound):
             raise PydanticCustomError(
                 "number_range", "{where}must be {symbol} {bound}", {"where": where, "symbol": symbol, "bound": bound}
