@@ -135,14 +135,44 @@ async def test_any_difference_in_the_rotor_or_its_airfoils_is_a_new_rotor(app, c
 
 
 async def test_airfoil_names_cannot_forge_another_requests_key(client):
-    """The names are JSON strings in the key, so a name holding '|' and '=' cannot spell another request's map
-    (found by an outside review: B used to get A's cached rotor instead of its 422)."""
+    """A name holding '|' and '=' cannot spell another request's map (found by an outside review of text keys:
+    B used to get A's cached rotor instead of its 422; keys are now tuples of name and airfoil)."""
     rotor = {**ROTOR, "airfoil": {"ref": "b"}}
     a = {"rotor": rotor, "collective": 6.0, "airfoils": {"a": {"ref": "x"}, "b": {"lift_curve_slope": 6.0}}}
     dumped = BladeElementRequest.model_validate(a).airfoils["a"].model_dump_json()  # {"ref":"x"}, unused by A
     b = {"rotor": rotor, "collective": 6.0, "airfoils": {f"a={dumped}|b": {"lift_curve_slope": 6.0}}}
     assert (await client.post("/v1/axial/blade-element", json=a)).status_code == 200
     assert_problem(await client.post("/v1/axial/blade-element", json=b), 422, "rotor.airfoil.ref")
+
+
+def test_rotor_keys_are_equal_exactly_when_the_validated_blocks_are():
+    from service.rotor_cache import rotor_key
+    from service.schemas.common import RotorSpec
+
+    def key(block, airfoils=None):
+        request = BladeElementRequest.model_validate({"rotor": block, "collective": 6.0, "airfoils": airfoils})
+        return rotor_key(request.rotor, request.airfoils)
+
+    table = {"x": [0.0, 1.0], "values": [0.6, 0.4]}
+    implicit = {name: ROTOR[name] for name in ("radius", "blade_count", "chord", "tip_speed")}
+    explicit = {**implicit, "twist": 0.0, "root_cutout": 0.0, "taper_ratio": 1.0, "airfoil": {}}
+    assert key(implicit) == key(explicit)  # an omitted default is the default
+    assert key({**ROTOR, "radius": "8.18 m"}) == key(ROTOR)  # a unit string, once converted, is the number
+    variants = [
+        ROTOR,
+        {**ROTOR, "radius": 8.19},
+        {**ROTOR, "blade_count": 5},
+        {**ROTOR, "chord": table},
+        {**ROTOR, "chord": {**table, "values": [0.6, 0.41]}},
+        {**ROTOR, "airfoil": {**ROTOR["airfoil"], "drag_coefficients": [0.0081, -0.0216, 0.41]}},
+        {**ROTOR, "airfoil": {**ROTOR["airfoil"], "stall_angle": None}},
+        {**ROTOR, "airfoil": {"ref": "main"}},
+    ]
+    keys = [key(v, {"main": ROTOR["airfoil"]} if "ref" in str(v) else None) for v in variants]
+    assert len(set(keys)) == len(variants)  # hashable, and each difference is a different key
+    by_ref = {**ROTOR, "airfoil": {"ref": "main"}}
+    assert key(by_ref, {"main": ROTOR["airfoil"]}) != key(by_ref, {"main": {**ROTOR["airfoil"], "stall_angle": 11}})
+    assert isinstance(RotorSpec.model_validate(ROTOR), RotorSpec)
 
 
 def test_cache_evicts_the_least_recently_used_by_count_and_by_size():
@@ -191,6 +221,19 @@ def test_a_failed_build_stores_nothing_and_zero_entries_disables():
     off = RotorCache(max_entries=0, max_bytes=100)
     off.get("k", lambda: "rotor")
     assert len(off) == 0
+
+
+def test_lean_route_matching_agrees_with_fastapis(app):
+    """The string comparison that rejects other paths first must not change which route a request reaches."""
+    paths = ["/v1/axial/blade-element", "/v1/axial/blade-element/", "/v1/axial/blade-elemen", "/docs", "/",
+             "/v1/axial/momentum", "/livez", "/mounted/v1/axial/blade-element"]
+    scopes = [{"type": "http", "path": path, "root_path": root, "method": method, "headers": [], "query_string": b""}
+              for path in paths for root in ("", "/mounted") for method in ("GET", "POST")]
+    lean = [route for route in app.router.routes if isinstance(route, ModelRoute)]
+    assert lean
+    for route in lean:
+        for scope in scopes:
+            assert route.matches(dict(scope))[0] == APIRoute.matches(route, dict(scope))[0], (route.path, scope)
 
 
 async def test_signatures_the_lean_handler_cannot_serve_fall_back_to_fastapis():

@@ -9,6 +9,8 @@ import math
 
 import pytest
 
+from service.examples import EXAMPLES
+from service.units import express
 from tests.api.conftest import ROTOR, assert_problem
 
 pytestmark = pytest.mark.anyio
@@ -104,3 +106,16 @@ async def test_unknown_unit_system(client):
     assert_problem(
         await client.post("/v1/axial/momentum?units=imperial", json={"thrust": 1e4, "radius": 4}), 422, "units"
     )
+
+
+
+#: Analyses whose units map comes from convert.finish (the airfoil parser's map describes the parsed table).
+ANALYSES = [example for example in EXAMPLES if not example[1].startswith("/v1/airfoils")]
+
+
+@pytest.mark.parametrize(("method", "path", "body"), ANALYSES, ids=[f"{m} {p}" for m, p, _ in ANALYSES])
+async def test_units_map_names_every_dimensional_field_as_the_dump_walk_does(client, method, path, body):
+    """The units map (SI: built from per-class plans) against express() walking the dumped answer."""
+    answer = (await client.request(method, path, json=body)).json()
+    system = "us" if "units=us" in path else "si"
+    assert answer["units"] == express({k: v for k, v in answer.items() if k != "units"}, system)
