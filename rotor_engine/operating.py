@@ -29,3 +29,9 @@ def broadcast(*values) -> tuple:
 def ones_like(value):
     """1.0 in the shape of ``value``: a numpy scalar for a single point."""
     return np.ones_like(value) if isinstance(value, np.ndarray) and value.ndim else np.float64(1.0)
+
+
+def positive_part(value):
+    """max(value, 0) elementwise; a single number stays a scalar (a numpy ufunc costs about a microsecond a call,
+    most of the arithmetic of one operating point)."""
+    return np.maximum(value, 0.0) if isinstance(value, np.ndarray) else max(value, 0.0)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import logging
 import os
 import re
@@ -60,13 +61,15 @@ class RequestContextMiddleware:
 
     def __init__(self, app: ASGIApp, metrics: Metrics, lifecycle: Lifecycle) -> None:
         self.app, self.metrics, self.lifecycle = app, metrics, lifecycle
+        # Request ids: 64 random bits naming this app instance, then a counter (no system call per request).
+        self._id_prefix, self._id_counter = os.urandom(8).hex(), itertools.count()
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
         incoming = dict(scope["headers"]).get(b"x-request-id", b"").decode("latin-1")
-        request_id = incoming if _SAFE_REQUEST_ID.match(incoming) else os.urandom(16).hex()  # uuid4's bits, 4x faster
+        request_id = incoming if _SAFE_REQUEST_ID.match(incoming) else f"{self._id_prefix}{next(self._id_counter):016x}"
         scope.setdefault("state", {})["request_id"] = request_id
         status = 500
         start = time.perf_counter()

@@ -112,8 +112,9 @@ class ModelRoute(APIRoute):
         async def handler(request: Request) -> Response:
             arguments: dict[str, Any] = {}
             errors: list[dict[str, Any]] = []
+            query = request.query_params if request.scope["query_string"] else {}
             for parameter in plan.query:  # query before body, as FastAPI lists them
-                value = request.query_params.get(parameter.name)
+                value = query.get(parameter.name)
                 if value is None:
                     arguments[parameter.name] = parameter.default
                     continue

@@ -196,16 +196,16 @@ class RotorSpec(ApiModel):
                 "omega * radius must lie in [{low}, {high}] m/s",
                 {"low": MIN_TIP_SPEED, "high": MAX_TIP_SPEED},
             )
-        twists = self.twist.values if isinstance(self.twist, SpanTable) else [self.twist]
-        if any(abs(t) > MAX_TWIST for t in twists):
+        twists = self.twist.values if isinstance(self.twist, SpanTable) else (self.twist,)
+        if max(map(abs, twists)) > MAX_TWIST:
             raise PydanticCustomError("twist_range", "twist must lie within ±{limit} deg", {"limit": MAX_TWIST})
         if isinstance(self.chord, SpanTable):
             if self.taper_ratio != 1.0:
                 raise PydanticCustomError("taper_with_table", "taper_ratio applies to a numeric chord only")
             chords = self.chord.values
         else:
-            chords = [self.chord]
-        if any(c < MIN_CHORD for c in chords) or any(c > self.radius for c in chords):
+            chords = (self.chord,)
+        if min(chords) < MIN_CHORD or max(chords) > self.radius:
             raise PydanticCustomError(
                 "chord_range", "chord must lie between {low} m and the radius", {"low": MIN_CHORD}
             )

@@ -123,3 +123,15 @@ async def test_operations_endpoints(client):
 async def test_request_id_is_echoed(client):
     r = await client.get("/livez", headers={"x-request-id": "abc-123"})
     assert r.headers["x-request-id"] == "abc-123"
+
+
+async def test_generated_request_ids_are_distinct_and_differ_between_apps(app, client, settings):
+    import httpx
+
+    from service.main import create_app
+
+    ids = [(await client.get("/livez")).headers["x-request-id"] for _ in range(50)]
+    assert len(set(ids)) == 50 and all(len(i) == 32 and int(i, 16) >= 0 for i in ids)
+    other = create_app(settings)
+    async with httpx.AsyncClient(transport=httpx.ASGITransport(app=other), base_url="http://testserver") as c:
+        assert (await c.get("/livez")).headers["x-request-id"] not in ids  # another process or app instance
