@@ -182,7 +182,6 @@ def uniform_inflow_bet(
     if induced_power_factor < 1:
         raise OutsideValidityError("induced power factor must be >= 1", parameter="induced_power_factor")
     tip_speed = omega * rotor.radius
-    dynamic = air_density * rotor.disk_area * tip_speed**2  # ρA(ΩR)²
     climb_rate = as_float(climb_rate)
     require(climb_rate >= 0, OutsideValidityError, "uniform BET here covers hover and climb (climb_rate >= 0)",
             parameter="climb_rate")
@@ -197,7 +196,7 @@ def uniform_inflow_bet(
                 "normal working state of uniform-inflow BET", parameter="collective")
     else:
         given = np.asarray(thrust if thrust is not None else thrust_coefficient, dtype=float)
-        ct = given / dynamic if thrust is not None else given
+        ct = given / (air_density * rotor.disk_area * tip_speed**2) if thrust is not None else given  # T/(ρA(ΩR)²)
         name = "thrust" if thrust is not None else "thrust_coefficient"
         require(ct > 0, OutsideValidityError, "thrust must be positive", parameter=name)
         ct, lam_c = broadcast(ct, climb_rate / tip_speed)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import bisect
 import itertools
 import logging
 import os
@@ -9,7 +10,8 @@ import re
 import time
 from dataclasses import dataclass
 
-from prometheus_client import CollectorRegistry, Counter, Histogram
+from prometheus_client import CollectorRegistry
+from prometheus_client.core import CounterMetricFamily, HistogramMetricFamily
 from starlette.requests import Request
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
@@ -30,30 +32,44 @@ class Lifecycle:
 
 
 class Metrics:
-    """Request counters and latency histograms in the app's own registry (no process-global state)."""
+    """Request counts and latency histograms by method, route and status, in the app's own registry (no
+    process-global state).
+
+    The middleware records every request on the event loop into plain dicts; a collector turns them into
+    Prometheus metric families when /metrics is scraped. (prometheus_client's own metric objects take a lock per
+    increment, three per request.)"""
+
+    BUCKETS = (0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 1, 2.5, 10)  # upper bounds [s]
 
     def __init__(self) -> None:
-        self._children: dict[tuple[str, str, str], tuple] = {}
+        self._counts: dict[tuple[str, str, str], int] = {}
+        self._latency: dict[tuple[str, str], list[float]] = {}  # per bucket and +Inf: count; then the sum [s]
         self.registry = CollectorRegistry()
-        self.requests = Counter(
-            "rotor_http_requests", "HTTP requests answered", ["method", "route", "status"], registry=self.registry
-        )
-        self.latency = Histogram(
-            "rotor_http_request_duration_seconds",
-            "Time to answer a request [s]",
-            ["method", "route"],
-            registry=self.registry,
-            buckets=(0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 1, 2.5, 10),
-        )
+        self.registry.register(self)
 
     def record(self, method: str, route: str, status: str, seconds: float) -> None:
-        """Count the request and observe its latency (label children looked up once per label set)."""
+        """Count the request and observe its latency [s]."""
         key = (method, route, status)
-        children = self._children.get(key)
-        if children is None:
-            children = self._children[key] = (self.requests.labels(*key), self.latency.labels(method, route))
-        children[0].inc()
-        children[1].observe(seconds)
+        self._counts[key] = self._counts.get(key, 0) + 1
+        histogram = self._latency.get(key[:2])
+        if histogram is None:
+            histogram = self._latency[key[:2]] = [0] * (len(self.BUCKETS) + 1) + [0.0]
+        histogram[bisect.bisect_left(self.BUCKETS, seconds)] += 1  # the first bucket with seconds <= bound
+        histogram[-1] += seconds
+
+    def collect(self):
+        """The metric families, for the registry (prometheus_client's Collector protocol)."""
+        requests = CounterMetricFamily("rotor_http_requests", "HTTP requests answered", labels=["method", "route", "status"])
+        for labels, count in list(self._counts.items()):
+            requests.add_metric(labels, count)
+        latency = HistogramMetricFamily(
+            "rotor_http_request_duration_seconds", "Time to answer a request [s]", labels=["method", "route"]
+        )
+        for labels, histogram in list(self._latency.items()):
+            cumulative = list(itertools.accumulate(histogram[:-1]))
+            bounds = [*(str(float(b)) for b in self.BUCKETS), "+Inf"]
+            latency.add_metric(labels, list(zip(bounds, cumulative, strict=True)), histogram[-1])
+        return [requests, latency]
 
 
 class RequestContextMiddleware:

@@ -135,3 +135,29 @@ async def test_generated_request_ids_are_distinct_and_differ_between_apps(app, c
     other = create_app(settings)
     async with httpx.AsyncClient(transport=httpx.ASGITransport(app=other), base_url="http://testserver") as c:
         assert (await c.get("/livez")).headers["x-request-id"] not in ids  # another process or app instance
+
+
+def test_metrics_expose_what_prometheus_clients_own_metrics_would():
+    """The collector's counts and histograms against prometheus_client's Counter and Histogram fed the same
+    requests (the reference implementation of the exposition semantics: buckets count observations <= le)."""
+    from prometheus_client import CollectorRegistry, Counter, Histogram
+
+    from service.middleware import Metrics
+
+    observed = [("POST", "/v1/a", "200", s) for s in (0.0003, 0.0005, 0.0007, 0.3, 2.5, 20.0)]
+    observed += [("POST", "/v1/a", "422", 0.002), ("GET", "/livez", "200", 0.0001)]
+    ours, registry = Metrics(), CollectorRegistry()
+    counter = Counter("rotor_http_requests", "", ["method", "route", "status"], registry=registry)
+    histogram = Histogram("rotor_http_request_duration_seconds", "", ["method", "route"], registry=registry,
+                          buckets=Metrics.BUCKETS)
+    for method, route, status, seconds in observed:
+        ours.record(method, route, status, seconds)
+        counter.labels(method, route, status).inc()
+        histogram.labels(method, route).observe(seconds)
+
+    def samples(reg):
+        return {(s.name, tuple(sorted(s.labels.items()))): s.value
+                for family in reg.collect() for s in family.samples if not s.name.endswith("_created")}
+
+    assert samples(ours.registry) == pytest.approx(samples(registry))
+    assert len(samples(registry)) == 3 + 2 * (len(Metrics.BUCKETS) + 3)
