@@ -145,9 +145,13 @@ def check_work(limit: int, work: int, field: str, what: str) -> None:
         raise ProblemError.invalid_field(field, f"{what} = {work} exceeds the limit of {limit}")
 
 
-def check_sweep(limit: int, **operating_variables) -> None:
-    """422 naming the field when a sweep exceeds the limit or two sweeps differ in length."""
+def check_sweep(limit: int, **operating_variables) -> tuple[int, bool]:
+    """The number of operating points (the sweeps' length, 1 for scalars) and whether any operating variable is
+    a sweep (a list: the answer's per-point fields are lists then); 422 naming the field when a sweep exceeds
+    the limit or two sweeps differ in length."""
     lengths = {name: len(v) for name, v in operating_variables.items() if isinstance(v, list)}
+    if not lengths:
+        return 1, False
     for name, length in lengths.items():
         if length > limit:
             raise ProblemError.invalid_field(name, f"a sweep may have at most {limit} points, got {length}")
@@ -157,6 +161,7 @@ def check_sweep(limit: int, **operating_variables) -> None:
         raise ProblemError.invalid_field(
             other, f"sweeps must have equal lengths ({first}: {lengths[first]}, {other}: {lengths[other]})"
         )
+    return next(iter(lengths.values())), True
 
 
 def per_point(values, sweep: bool, scale: float = 1.0, name: str = "result"):

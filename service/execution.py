@@ -10,11 +10,6 @@ from starlette.concurrency import run_in_threadpool
 from .config import Settings
 
 
-def point_count(*operating_variables: Any) -> int:
-    """Number of operating points: the longest list among the operating variables (1 for scalars)."""
-    return max((len(v) for v in operating_variables if isinstance(v, list)), default=1)
-
-
 async def compute(settings: Settings, points: int, function: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
     """Call the engine; a sweep longer than ``settings.large_sweep_points`` runs off the event loop."""
     if points > settings.large_sweep_points:

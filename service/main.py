@@ -74,7 +74,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     # the documentation routes: the router tries its routes in turn, and the API's are the ones asked for most.
     app.router.routes[:0] = [
         route
-        for router in (health.router, axial.router, descent.router, ground_effect.router, design.router, airfoils.router)
+        for router in (health.router, axial.router, descent.router, ground_effect.router, design.router,
+                       airfoils.router)
         for route in router.routes
     ]
     app.add_middleware(BodyGuardMiddleware, max_body_bytes=settings.max_body_bytes)

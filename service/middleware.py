@@ -59,7 +59,9 @@ class Metrics:
 
     def collect(self):
         """The metric families, for the registry (prometheus_client's Collector protocol)."""
-        requests = CounterMetricFamily("rotor_http_requests", "HTTP requests answered", labels=["method", "route", "status"])
+        requests = CounterMetricFamily(
+            "rotor_http_requests", "HTTP requests answered", labels=["method", "route", "status"]
+        )
         for labels, count in list(self._counts.items()):
             requests.add_metric(labels, count)
         latency = HistogramMetricFamily(

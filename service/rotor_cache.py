@@ -19,7 +19,6 @@ from pydantic import BaseModel
 
 from rotor_engine.rotor import Rotor
 
-
 #: Values a rotor block holds that stand for themselves in a key (the schema has fixed their types).
 _ATOMS = frozenset({float, int, str, bool, type(None)})
 

@@ -14,7 +14,7 @@ from rotor_engine.rotor import Rotor
 from .. import convert
 from ..config import settings_of
 from ..errors import ProblemError
-from ..execution import compute, point_count
+from ..execution import compute
 from ..rotor_cache import rotors_of
 from ..routing import topic_router
 from ..schemas.axial import (
@@ -28,7 +28,6 @@ from ..schemas.axial import (
     MomentumRequest,
     MomentumResponse,
 )
-from ..schemas.common import is_sweep
 from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
 
 UNITS = Query("si", description=UNITS_QUERY_DESCRIPTION)
@@ -87,9 +86,8 @@ async def axial_momentum(body: MomentumRequest, request: Request, units: UnitSys
     """Actuator-disk induced velocity, power and loadings in every axial flight state, with the state and
     whether momentum theory holds there (notes §1.1, §2.3, §2.5.3)."""
     settings = settings_of(request)
-    convert.check_sweep(settings.max_sweep_points, thrust=body.thrust, climb_rate=body.climb_rate)
+    points, sweep = convert.check_sweep(settings.max_sweep_points, thrust=body.thrust, climb_rate=body.climb_rate)
     air = convert.air_state(body.atmosphere)
-    points = point_count(body.thrust, body.climb_rate)
     result = await compute(
         settings,
         points,
@@ -102,7 +100,6 @@ async def axial_momentum(body: MomentumRequest, request: Request, units: UnitSys
         body.omega,
         body.induced_power_factor,
     )
-    sweep = is_sweep(body.thrust, body.climb_rate)
     states, performance = result.states, result.performance
     optional = {"ct": None, "inflow_ratio": None}
     if body.omega is not None:
@@ -143,14 +140,19 @@ async def axial_blade_element(
 ) -> BladeElementResponse:
     """Thrust, torque, power and figure of merit with uniform inflow (notes §2.1–2.4)."""
     settings = settings_of(request)
-    operating = {"collective": body.collective, "thrust": body.thrust, "ct": body.ct, "climb_rate": body.climb_rate}
-    convert.check_sweep(settings.max_sweep_points, **operating)
+    points, sweep = convert.check_sweep(
+        settings.max_sweep_points,
+        collective=body.collective,
+        thrust=body.thrust,
+        ct=body.ct,
+        climb_rate=body.climb_rate,
+    )
     air = convert.air_state(body.atmosphere)
     rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
     omega = convert.omega(body.rotor)
     result = await compute(
         settings,
-        point_count(*operating.values()),
+        points,
         blade_element.uniform_inflow_bet,
         rotor,
         omega,
@@ -162,7 +164,6 @@ async def axial_blade_element(
         tip_loss=body.tip_loss,
         induced_power_factor=body.induced_power_factor,
     )
-    sweep = is_sweep(*operating.values())
     return convert.finish(
         BladeElementResponse(
             **convert.fields(result, sweep, _BET_FIELDS),
@@ -208,9 +209,8 @@ async def axial_climb(body: ClimbRequest, request: Request, units: UnitSystem = 
     settings = settings_of(request)
     operating = body.climb_rate if body.climb_rate is not None else body.excess_power
     name = "climb_rate" if body.climb_rate is not None else "excess_power"
-    convert.check_sweep(settings.max_sweep_points, **{name: operating})
+    points, sweep = convert.check_sweep(settings.max_sweep_points, **{name: operating})
     air = convert.air_state(body.atmosphere)
-    sweep, points = is_sweep(operating), point_count(operating)
     kappa = body.induced_power_factor
     models = {
         "induced_velocity": "momentum theory in climb (notes Eq. 2.3.32)",
@@ -317,9 +317,13 @@ async def axial_bemt(body: BemtRequest, request: Request, units: UnitSystem = UN
     """Radial inflow from the annulus balance with Prandtl tip loss; totals, spanwise loads and convergence
     (notes §2.4–2.5). A thrust or ct target trims the collective."""
     settings = settings_of(request)
-    operating = {"collective": body.collective, "thrust": body.thrust, "ct": body.ct, "climb_rate": body.climb_rate}
-    convert.check_sweep(settings.max_sweep_points, **operating)
-    points = point_count(*operating.values())
+    points, sweep = convert.check_sweep(
+        settings.max_sweep_points,
+        collective=body.collective,
+        thrust=body.thrust,
+        ct=body.ct,
+        climb_rate=body.climb_rate,
+    )
     convert.check_work(settings.max_station_points, points * body.stations, "stations", "stations x operating points")
     convert.check_work(
         settings.max_work,
@@ -336,7 +340,7 @@ async def axial_bemt(body: BemtRequest, request: Request, units: UnitSystem = UN
         )
     # the whole answer, JSON-ready, is built off the event loop for large sweeps
     rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
-    return await compute(settings, points, _bemt_answer, body, rotor, is_sweep(*operating.values()), units)
+    return await compute(settings, points, _bemt_answer, body, rotor, sweep, units)
 
 
 def _bemt_answer(body: BemtRequest, rotor: Rotor, sweep: bool, units: UnitSystem) -> dict:

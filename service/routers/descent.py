@@ -10,10 +10,10 @@ from rotor_engine.rotor import Rotor
 
 from .. import convert
 from ..config import settings_of
-from ..execution import compute, point_count
+from ..execution import compute
 from ..rotor_cache import rotors_of
 from ..routing import topic_router
-from ..schemas.common import MAX_TIP_SPEED, is_sweep
+from ..schemas.common import MAX_TIP_SPEED
 from ..schemas.descent import (
     AutorotationDistribution,
     AutorotationRequest,
@@ -143,11 +143,11 @@ async def vertical_autorotation(
 ) -> AutorotationResponse:
     """Inflow, rotor speed, descent rate and the driving / driven / stalled regions at C_Q = 0 (notes §2.7)."""
     settings = settings_of(request)
-    convert.check_sweep(min(settings.max_sweep_points, autorotation.MAX_POINTS), collective=body.collective)
+    limit = min(settings.max_sweep_points, autorotation.MAX_POINTS)
+    points, sweep = convert.check_sweep(limit, collective=body.collective)
     air = convert.air_state(body.atmosphere)
     rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
-    result = await compute(settings, point_count(body.collective), _autorotate, body, rotor, air.density)
-    sweep = is_sweep(body.collective)
+    result = await compute(settings, points, _autorotate, body, rotor, air.density)
     distribution = None
     if body.method == "bemt":
         stations = result.stations
@@ -239,7 +239,7 @@ _ENVELOPE_FIELDS = {
 async def vertical_envelope(body: EnvelopeRequest, request: Request, units: UnitSystem = UNITS) -> EnvelopeResponse:
     """Collective, power and induced velocity from deep descent to fast climb, states marked (notes §2.2–2.6)."""
     settings = settings_of(request)
-    convert.check_sweep(settings.max_sweep_points, climb_rate=body.climb_rate)
+    points, _ = convert.check_sweep(settings.max_sweep_points, climb_rate=body.climb_rate)
     air = convert.air_state(body.atmosphere)
     rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
     climb_rates = body.climb_rate
@@ -249,7 +249,7 @@ async def vertical_envelope(body: EnvelopeRequest, request: Request, units: Unit
         climb_rates = np.linspace(start * v_h, stop * v_h, count)
     result = await compute(
         settings,
-        point_count(body.climb_rate),
+        points,
         descent.vertical_envelope,
         rotor,
         convert.omega(body.rotor),

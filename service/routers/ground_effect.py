@@ -11,7 +11,6 @@ from rotor_engine import ground_effect, momentum
 from .. import convert
 from ..config import settings_of
 from ..routing import topic_router
-from ..schemas.common import is_sweep
 from ..schemas.ground_effect import GroundEffectRequest, GroundEffectResponse
 from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
 
@@ -30,13 +29,12 @@ async def ground_effect_ratios(
 ) -> GroundEffectResponse:
     """K₁ = T/T∞ at constant power and the induced-power ratio at constant thrust (notes §2.5.2)."""
     settings = settings_of(request)
-    convert.check_sweep(settings.max_sweep_points, height=body.height, forward_speed=body.forward_speed)
+    _, sweep = convert.check_sweep(settings.max_sweep_points, height=body.height, forward_speed=body.forward_speed)
     air = convert.air_state(body.atmosphere)
     induced = body.induced_velocity
     if induced is None and body.thrust is not None:
         induced = float(momentum.hover_induced_velocity(body.thrust, math.pi * body.radius**2, air.density))
     result = ground_effect.ground_effect(body.radius, body.height, body.model, body.forward_speed, induced)
-    sweep = is_sweep(body.height, body.forward_speed)
     cq = None
     if body.ct is not None:
         cq = convert.per_point(

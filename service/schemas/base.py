@@ -126,8 +126,3 @@ def sweep(
     return Annotated[
         python_type, PlainValidator(validate), WithJsonSchema(schema, mode="validation"), Field(description=description)
     ]
-
-
-def is_sweep(*values: Any) -> bool:
-    """True when any operating variable was given as a list."""
-    return any(isinstance(v, list) for v in values)

@@ -20,7 +20,6 @@ from .base import (
     QUANTITY_HINT,
     ApiModel,
     ResponseModel,
-    is_sweep,
     quantity,
     sweep,
 )
@@ -32,7 +31,6 @@ __all__ = [
     "AirfoilSpec",
     "ApiModel",
     "ResponseModel",
-    "is_sweep",
     "quantity",
     "sweep",
 ]

@@ -161,3 +161,12 @@ def test_metrics_expose_what_prometheus_clients_own_metrics_would():
 
     assert samples(ours.registry) == pytest.approx(samples(registry))
     assert len(samples(registry)) == 3 + 2 * (len(Metrics.BUCKETS) + 3)
+
+
+@pytest.mark.parametrize("path", ["/v1/axial/blade-element", "/v1/axial/bemt"])
+async def test_a_one_point_sweep_answers_in_lists_and_a_number_in_numbers(client, path):
+    """A list is a sweep whatever its length: per-point fields come back as lists of the same length."""
+    one = (await client.post(path, json={"rotor": ROTOR, "collective": 6.0})).json()
+    listed = (await client.post(path, json={"rotor": ROTOR, "collective": [6.0]})).json()
+    assert isinstance(one["ct"], float) and listed["ct"] == [one["ct"]]
+    assert listed["power"] == [one["power"]] and listed["collective"] == [pytest.approx(6.0, rel=1e-15)]
