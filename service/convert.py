@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
@@ -29,7 +30,9 @@ def air_state(spec: AtmosphereSpec | None) -> atmosphere.AirState:
     return atmosphere.isa(spec.altitude or 0.0, spec.temperature_offset or 0.0)
 
 
+@lru_cache(maxsize=256)
 def atmosphere_out(air: atmosphere.AirState) -> AtmosphereOut:
+    """The answer's air block; immutable, so one serves every answer with the same air."""
     return AtmosphereOut(
         density=air.density,
         temperature=air.temperature,

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from pydantic import Field, model_validator
+from pydantic import ConfigDict, Field, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..units import to_unit
@@ -94,6 +94,8 @@ class AtmosphereSpec(ApiModel):
 
 class AtmosphereOut(ResponseModel):
     """The air the analysis used."""
+
+    model_config = ConfigDict(frozen=True)  # immutable: answers with the same air share one
 
     density: float = Field(description="Air density used ρ [kg/m^3].")
     temperature: float | None = Field(description="Static temperature [K]; null when only a density was given.")
