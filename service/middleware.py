@@ -121,10 +121,17 @@ class RequestContextMiddleware:
                 )
 
 
+def _is_json(content_type: bytes) -> bool:
+    """Whether a Content-Type header names JSON (application/json or a +json type), parameters aside."""
+    media_type = content_type.split(b";")[0].strip().lower()
+    return media_type == b"application/json" or media_type.endswith(b"+json")
+
+
 class BodyGuardMiddleware:
     """Refuses bodies over ``max_body_bytes`` (413) and non-JSON bodies (415) before any parsing.
 
-    The body is buffered (it is at most ``max_body_bytes``) and replayed to the app.
+    A body with a declared Content-Length is judged by its headers: the HTTP server delivers exactly that many
+    bytes. A body without one (chunked) is buffered up to ``max_body_bytes`` and replayed to the app.
     """
 
     def __init__(self, app: ASGIApp, max_body_bytes: int) -> None:
@@ -139,6 +146,13 @@ class BodyGuardMiddleware:
         if declared is not None and (not declared.isdigit() or int(declared) > self.max_body_bytes):
             await self._too_large(scope, receive, send)
             return
+        json_body = _is_json(headers.get(b"content-type", b""))
+        if declared is not None:
+            if int(declared) and not json_body:
+                await self._not_json(scope, receive, send)
+                return
+            await self.app(scope, receive, send)
+            return
         chunks, size, more = [], 0, True
         while more:
             message = await receive()
@@ -152,17 +166,8 @@ class BodyGuardMiddleware:
             chunks.append(chunk)
             more = message.get("more_body", False)
         body = b"".join(chunks)
-        content_type = headers.get(b"content-type", b"").split(b";")[0].strip().lower()
-        if body and not (content_type == b"application/json" or content_type.endswith(b"+json")):
-            response = problem_response(
-                Request(scope),
-                415,
-                "Unsupported media type",
-                "send the request body as application/json",
-                slug="unsupported-media-type",
-                errors=[FieldProblem(field="body", reason="content type must be application/json")],
-            )
-            await response(scope, receive, send)
+        if body and not json_body:
+            await self._not_json(scope, receive, send)
             return
         replayed = False
 
@@ -174,6 +179,18 @@ class BodyGuardMiddleware:
             return {"type": "http.request", "body": body, "more_body": False}
 
         await self.app(scope, replay, send)
+
+    @staticmethod
+    async def _not_json(scope: Scope, receive: Receive, send: Send) -> None:
+        response = problem_response(
+            Request(scope),
+            415,
+            "Unsupported media type",
+            "send the request body as application/json",
+            slug="unsupported-media-type",
+            errors=[FieldProblem(field="body", reason="content type must be application/json")],
+        )
+        await response(scope, receive, send)
 
     async def _too_large(self, scope: Scope, receive: Receive, send: Send) -> None:
         response = problem_response(

@@ -134,6 +134,25 @@ async def test_body_over_the_limit_is_413(client, size):
     assert_problem(r, 413, "body")
 
 
+def _chunked(data: bytes, size: int = 65_536):
+    async def chunks():
+        for start in range(0, len(data), size):
+            yield data[start : start + size]
+
+    return chunks()
+
+
+async def test_a_chunked_body_without_content_length_is_guarded_as_it_streams(client):
+    """No Content-Length (chunked): the guard counts the streamed bytes and replays a body within the limit."""
+    good = b'{"thrust": 1000, "radius": 1.0}'
+    r = await client.post(M, content=_chunked(good, 7), headers={"content-type": "application/json"})
+    assert "content-length" not in r.request.headers and r.status_code == 200, r.text
+    assert r.json() == (await client.post(M, json={"thrust": 1000, "radius": 1.0})).json()
+    json_type, text_type = {"content-type": "application/json"}, {"content-type": "text/plain"}
+    assert_problem(await client.post(M, content=_chunked(b" " * 2_000_000), headers=json_type), 413, "body")
+    assert_problem(await client.post(M, content=_chunked(b"thrust=1"), headers=text_type), 415, "body")
+
+
 async def test_deeply_nested_json_is_refused(client):
     raw = b'{"thrust": ' + b"[" * 5000 + b"]" * 5000 + b', "radius": 4}'
     r = await client.post(M, content=raw, headers={"content-type": "application/json"})

@@ -63,6 +63,14 @@ def test_real_server_answers_physics_and_problems(server):
         assert r.json()["ct"] == pytest.approx(0.0037762, abs=5e-8)
         r = client.post("/v1/axial/momentum", content=b"x" * 2_000_000, headers={"content-type": "application/json"})
         assert r.status_code == 413
+        chunked = client.post("/v1/axial/momentum", content=iter([b" " * 1_000_000] * 2),
+                              headers={"content-type": "application/json"})  # no Content-Length: counted as it streams
+        assert chunked.status_code == 413
+        r = client.post("/v1/axial/momentum", content=iter([b'{"thrust": 71172, ', b'"radius": 8.18}']),
+                        headers={"content-type": "application/json"})
+        assert r.json()["hover_induced_velocity"] == pytest.approx(11.76, abs=0.01)
+        assert client.post("/v1/axial/momentum", content=b"thrust=1", headers={"content-type": "text/plain"}
+                           ).status_code == 415
         assert client.get("/openapi.json").json()["info"]["title"] == "Rotor aeromechanics service"
 
 
