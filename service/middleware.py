@@ -82,12 +82,21 @@ class RequestContextMiddleware:
         # Request ids: 64 random bits naming this app instance, then a counter (no system call per request).
         self._id_prefix, self._id_counter = os.urandom(8).hex(), itertools.count()
 
+    def _request_id(self, headers: list[tuple[bytes, bytes]]) -> str:
+        """The client's X-Request-ID when it is safe to echo, else a new id."""
+        for name, value in headers:
+            if name == b"x-request-id":
+                incoming = value.decode("latin-1")
+                if _SAFE_REQUEST_ID.match(incoming):
+                    return incoming
+                break
+        return f"{self._id_prefix}{next(self._id_counter):016x}"
+
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
-        incoming = dict(scope["headers"]).get(b"x-request-id", b"").decode("latin-1")
-        request_id = incoming if _SAFE_REQUEST_ID.match(incoming) else f"{self._id_prefix}{next(self._id_counter):016x}"
+        request_id = self._request_id(scope["headers"])
         scope.setdefault("state", {})["request_id"] = request_id
         status = 500
         start = time.perf_counter()

@@ -27,16 +27,18 @@ def rotor_key(spec: BaseModel, airfoils: dict[str, BaseModel] | None) -> tuple:
     """Everything a rotor is built from, as a hashable value: its block and the request's named airfoils. A model
     becomes its class and its field values in declaration order, a list a tuple; so two keys are equal only when
     the validated blocks and maps are (field by field, with the types the schema gave them)."""
-    return _frozen(spec), tuple((name, _frozen(airfoil)) for name, airfoil in sorted((airfoils or {}).items()))
+    if not airfoils:
+        return (_frozen(spec),)
+    return _frozen(spec), *[(name, _frozen(airfoil)) for name, airfoil in sorted(airfoils.items())]
 
 
 def _frozen(value):
     if type(value) in _ATOMS:
         return value
     if isinstance(value, BaseModel):
-        return (type(value), *(v if type(v) in _ATOMS else _frozen(v) for v in value.__dict__.values()))
+        return (type(value), *[v if type(v) in _ATOMS else _frozen(v) for v in value.__dict__.values()])
     if isinstance(value, list | tuple):
-        return tuple(_frozen(v) for v in value)
+        return tuple([v if type(v) in _ATOMS else _frozen(v) for v in value])
     if isinstance(value, dict):
         return tuple((k, _frozen(v)) for k, v in value.items())
     hash(value)  # anything else must stand for itself (an enum member, say); a TypeError otherwise

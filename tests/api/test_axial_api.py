@@ -123,6 +123,8 @@ async def test_operations_endpoints(client):
 async def test_request_id_is_echoed(client):
     r = await client.get("/livez", headers={"x-request-id": "abc-123"})
     assert r.headers["x-request-id"] == "abc-123"
+    unsafe = await client.get("/livez", headers={"x-request-id": "a b<script>"})  # not echoed: a new id instead
+    assert len(unsafe.headers["x-request-id"]) == 32 and int(unsafe.headers["x-request-id"], 16) >= 0
 
 
 async def test_generated_request_ids_are_distinct_and_differ_between_apps(app, client, settings):
