@@ -107,7 +107,7 @@ class ModelRoute(APIRoute):
         if plan is None or self.dependencies or not inspect.iscoroutinefunction(self.endpoint):
             return super().get_route_handler()
         endpoint, status_code = self.endpoint, self.status_code or 200
-        serialise = TypeAdapter(self.response_model or Any).dump_json
+        serialise = TypeAdapter(self.response_model or Any).serializer.to_json  # dump_json, minus its wrapper
 
         async def handler(request: Request) -> Response:
             arguments: dict[str, Any] = {}
