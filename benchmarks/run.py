@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """Benchmarks: every number is printed as a ratio to a baseline measured in the same run.
 
-    python3 tasks.py bench [--duration SECONDS] [--connections N] [--peer] [--load]
+    python3 tasks.py bench [--rounds N] [--duration SECONDS] [--connections N] [--peer] [--load [--load-seconds S]]
 
 1. Service throughput: single-point blade-element requests/s ÷ a bare FastAPI endpoint that does no physics,
    with the same request body and a response of the same shape and size (goal ≥ 0.8; benchmarks/bare_app.py).
    Both servers run with the README's server settings on 127.0.0.1, one worker, pinned to core 0 while the
    load generator (a minimal keep-alive asyncio client, --connections connections) runs on core 1; the two
-   are loaded in alternating rounds of --duration seconds and the ratio is the median of the rounds'.
+   are loaded in alternating rounds of --duration seconds (default 15 rounds of 1.5 s: this shared machine's
+   speed drifts from one second to the next, so each ratio compares two adjacent rounds) and the ratio is the
+   median of the rounds'.
 2. A 10,000-collective sweep in one request: wall time ÷ engine-only time for the same sweep.
 3. BEMT, 1,000 collectives × 50 stations in one call: time per operating point, ÷ a plain per-point
    Python loop over the same engine, ÷ a minimal hand-written numpy BEMT of the same case, and the
@@ -15,7 +17,7 @@
 4. Optional (--peer): the same BEMT case in the fastest installable peer BEM code from PyPI (dynbem, in a
    throwaway venv under /tmp), time per operating point ours ÷ peer and the C_T agreement
    (benchmarks/peer_bem.py).
-5. Optional (--load): the load test of benchmarks/load_test.py, shortened to --duration seconds: a mix of
+5. Optional (--load): the load test of benchmarks/load_test.py, for --load-seconds seconds: a mix of
    single-point requests on 64 connections, latency percentiles, errors, dropped, and SIGTERM under load.
 """
 
@@ -214,13 +216,14 @@ def _timed(function) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--duration", type=float, default=5.0, help="seconds of load per server")
+    parser.add_argument("--duration", type=float, default=1.5, help="seconds of load per server and round")
     parser.add_argument("--connections", type=int, default=16, help="concurrent connections")
-    parser.add_argument("--rounds", type=int, default=5, help="alternating rounds per server")
+    parser.add_argument("--rounds", type=int, default=15, help="alternating rounds per server")
     parser.add_argument("--peer", action="store_true", help="add the peer BEM comparison (installs dynbem "
                                                              "into a throwaway venv under /tmp)")
     parser.add_argument("--load", action="store_true", help="add the mixed-endpoint load test (64 connections, "
-                                                             "--duration seconds, then SIGTERM under load)")
+                                                             "--load-seconds seconds, then SIGTERM under load)")
+    parser.add_argument("--load-seconds", type=float, default=10.0, help="seconds of the load test")
     args = parser.parse_args()
     rows = [("machine", f"{os.cpu_count()} cores, Python {sys.version.split()[0]}, numpy {np.__version__}")]
     rows += sweep_vs_engine()
@@ -231,7 +234,7 @@ def main() -> None:
         rows += peer_rows()
     if args.load:
         from benchmarks import load_test
-        rows += load_test.rows(load_test.run(duration=args.duration, connections=64))
+        rows += load_test.rows(load_test.run(duration=args.load_seconds, connections=64))
     width = max(len(name) for name, _ in rows)
     for name, value in rows:
         print(f"{name:<{width}}  {value}")
