@@ -28,7 +28,7 @@ PYTHON = BIN / "python"
 
 def ensure_venv(extras: str = "") -> None:
     """Create .venv and install the project (editable) when pyproject.toml or the extras changed."""
-    if sys.version_info < (3, 11):
+    if sys.version_info < (3, 11):  # noqa: UP036 - tasks.py runs under whichever python3 the machine has
         sys.exit("Python 3.11 or newer is needed")
     if not PYTHON.exists():
         venv.EnvBuilder(with_pip=True).create(VENV)
@@ -66,7 +66,7 @@ def main(argv: list[str]) -> int:
         return run(PYTHON, "-m", "tests.api.readme_examples")
     if task == "lint":
         ensure_venv("test")
-        return run(PYTHON, "-m", "ruff", "check", "rotor_engine", "service", "tests", "benchmarks", *extra)
+        return run(PYTHON, "-m", "ruff", "check", "rotor_engine", "service", "tests", "benchmarks", "tasks.py", *extra)
     if task == "bench":
         ensure_venv("test")
         return run(PYTHON, "benchmarks/run.py", *extra)
