@@ -81,6 +81,12 @@ _BET_FIELDS = {
 }
 
 
+def _operating_points(settings, body: BladeElementRequest | BemtRequest) -> tuple[int, bool]:
+    """Point count and sweep flag of an analysis set by one of collective, thrust or ct, and a climb rate."""
+    operating = {"collective": body.collective, "thrust": body.thrust, "ct": body.ct, "climb_rate": body.climb_rate}
+    return convert.check_sweep(settings.max_sweep_points, **operating)
+
+
 @router.post("/momentum", response_model=MomentumResponse, summary="Momentum theory from climb to deep descent")
 async def axial_momentum(body: MomentumRequest, request: Request, units: UnitSystem = UNITS) -> MomentumResponse:
     """Actuator-disk induced velocity, power and loadings in every axial flight state, with the state and
@@ -140,13 +146,7 @@ async def axial_blade_element(
 ) -> BladeElementResponse:
     """Thrust, torque, power and figure of merit with uniform inflow (notes §2.1–2.4)."""
     settings = settings_of(request)
-    points, sweep = convert.check_sweep(
-        settings.max_sweep_points,
-        collective=body.collective,
-        thrust=body.thrust,
-        ct=body.ct,
-        climb_rate=body.climb_rate,
-    )
+    points, sweep = _operating_points(settings, body)
     air = convert.air_state(body.atmosphere)
     rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
     omega = convert.omega(body.rotor)
@@ -317,13 +317,7 @@ async def axial_bemt(body: BemtRequest, request: Request, units: UnitSystem = UN
     """Radial inflow from the annulus balance with Prandtl tip loss; totals, spanwise loads and convergence
     (notes §2.4–2.5). A thrust or ct target trims the collective."""
     settings = settings_of(request)
-    points, sweep = convert.check_sweep(
-        settings.max_sweep_points,
-        collective=body.collective,
-        thrust=body.thrust,
-        ct=body.ct,
-        climb_rate=body.climb_rate,
-    )
+    points, sweep = _operating_points(settings, body)
     convert.check_work(settings.max_station_points, points * body.stations, "stations", "stations x operating points")
     convert.check_work(
         settings.max_work,
