@@ -250,7 +250,7 @@ class LinearAirfoil:
         """C_d0 = δ0 + δ1α + δ2α² [-], Eq. (2.1.6); ``alpha`` [rad]; ``mach`` and ``x`` are ignored."""
         d0, d1, d2 = self.drag_coefficients
         alpha = as_float(alpha)
-        return d0 + d1 * alpha + d2 * alpha**2  # Eq. (2.1.6)
+        return d0 + d1 * alpha + d2 * (alpha * alpha)  # Eq. (2.1.6); a scalar's alpha**2 goes through pow()
 
     def out_of_range(self, alpha, mach=None, x=None) -> np.ndarray:
         """All False: an analytic model has no table to leave (shape of the broadcast inputs)."""

@@ -19,7 +19,7 @@ import numpy as np
 from .airfoil import section_drag_coefficient, zero_lift_angle
 from .errors import ConvergenceError, OutsideValidityError, RotorEngineError, require
 from .momentum import dimensional_totals
-from .operating import as_float, broadcast, ones_like, positive_part
+from .operating import as_float, broadcast, ones_like, positive_part, sqrt
 from .rotor import BladeMoments, Rotor, blade_moments
 
 #: Tip-loss models of uniform-inflow BET: name → (effective radius B(C_T, b), description).
@@ -82,7 +82,7 @@ def _thrust_coefficient(rotor, collective, lam_c, k: BladeMoments):
     k1 = 0.5 * a * ((collective - zero_lift_angle(rotor.airfoil)) * k.s2 + k.t2)  # C_l = a(α − α0)
     k2 = 0.5 * a * k.s1
     p = k2 - 2.0 * lam_c
-    lam = (-p + (p**2 + 8.0 * positive_part(k1)) ** 0.5) / 4.0  # root of 2λ² + (k2 − 2λ_c)λ − k1 = 0
+    lam = (-p + sqrt(p**2 + 8.0 * positive_part(k1))) / 4.0  # root of 2λ² + (k2 − 2λ_c)λ − k1 = 0
     return k1 - k2 * lam, lam
 
 

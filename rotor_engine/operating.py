@@ -7,6 +7,8 @@ arithmetic costs about a tenth of a 0-d array's, which is most of a single-point
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 
@@ -32,6 +34,18 @@ def ones_like(value):
 
 
 def positive_part(value):
-    """max(value, 0) elementwise; a single number stays a scalar (a numpy ufunc costs about a microsecond a call,
-    most of the arithmetic of one operating point)."""
-    return np.maximum(value, 0.0) if isinstance(value, np.ndarray) else max(value, 0.0)
+    """max(value, 0) elementwise, as ``np.maximum(value, 0.0)`` (NaN stays NaN, -0.0 becomes 0.0); a single number
+    without a ufunc call (about a microsecond each, most of the arithmetic of one operating point)."""
+    value = as_float(value)
+    if isinstance(value, np.ndarray):
+        return np.maximum(value, 0.0)
+    return value if value > 0.0 or value != value else np.float64(0.0)
+
+
+def sqrt(value):
+    """√value elementwise, as ``np.sqrt`` (correctly rounded; NaN for a negative number); a single non-negative
+    number through ``math.sqrt``, without a ufunc call. (``x ** 0.5`` is not correctly rounded on a scalar.)"""
+    value = as_float(value)
+    if isinstance(value, np.ndarray) or not value >= 0.0:
+        return np.sqrt(value)
+    return np.float64(math.sqrt(value))

@@ -215,3 +215,23 @@ def test_zero_lift_angle_shifts_the_collective():
     back = uniform_inflow_bet(cambered, OMEGA, RHO, thrust_coefficient=r.thrust_coefficient)
     assert back.collective == pytest.approx(np.radians(6.0), rel=1e-12)
     assert r.mean_angle_of_attack == pytest.approx(ref.mean_angle_of_attack + alpha0, rel=1e-12)
+
+
+FIELDS = ("thrust_coefficient", "torque_coefficient", "inflow_ratio", "collective", "mean_angle_of_attack",
+          "profile_drag_coefficient", "figure_of_merit", "thrust", "power", "profile_power", "induced_velocity")
+
+
+@pytest.mark.parametrize("given", ["collective", "thrust_coefficient"])
+def test_a_single_point_is_bit_for_bit_the_same_point_of_a_sweep(given):
+    """Single points run on numpy scalars, sweeps on arrays: the arithmetic must round identically (a scalar's
+    x ** 0.5 and x ** 2 go through C pow(), which is not correctly rounded, where arrays use sqrt and x * x)."""
+    rng = np.random.default_rng(7)
+    rotor = make_rotor(twist_deg=-8.0, root_cutout=0.1, drag=(0.0081, -0.0216, 0.4))
+    values = rng.uniform(4.0, 12.0, 1500) if given == "collective" else rng.uniform(0.001, 0.012, 1500)
+    climb = rng.uniform(0.0, 4.0, values.size)  # climb ratio <= 0.02: positive thrust at every collective
+    values = np.radians(values) if given == "collective" else values
+    sweep = uniform_inflow_bet(rotor, 25.0, 1.225, climb_rate=climb, **{given: values})
+    for i in range(values.size):
+        single = uniform_inflow_bet(rotor, 25.0, 1.225, climb_rate=float(climb[i]), **{given: float(values[i])})
+        for name in FIELDS:
+            assert getattr(single, name) == getattr(sweep, name)[i], (name, i)

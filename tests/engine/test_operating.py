@@ -4,7 +4,7 @@
 import numpy as np
 import pytest
 
-from rotor_engine.operating import as_float, broadcast, ones_like, positive_part
+from rotor_engine.operating import as_float, broadcast, ones_like, positive_part, sqrt
 
 
 @pytest.mark.parametrize("value", [3, 3.0, np.float64(3.0), np.int64(3), np.asarray(3.0), True])
@@ -35,3 +35,19 @@ def test_ones_like_and_positive_part_match_numpy_in_shape_and_value():
     assert np.isnan(positive_part(as_float(np.nan)))  # NaN propagates, as np.maximum's does
     assert ones_like(as_float(5.0)) == 1.0 and np.ndim(ones_like(as_float(5.0))) == 0
     assert ones_like(np.zeros((2, 3))).shape == (2, 3)
+
+
+@pytest.mark.parametrize("value", [-2.0, -0.0, 0.0, 3.0, 1e-300, np.nan, np.inf])
+def test_scalar_helpers_give_numpys_value_and_type(value):
+    """The scalar paths against the ufuncs they stand in for: same float64 type, same value, same sign of zero."""
+    with np.errstate(invalid="ignore"):
+        for ours, theirs in ((positive_part(value), np.maximum(np.float64(value), 0.0)),
+                             (sqrt(value), np.sqrt(np.float64(value)))):
+            assert type(ours) is np.float64
+            np.testing.assert_array_equal(ours, theirs)
+            assert np.signbit(ours) == np.signbit(theirs)
+
+
+def test_sqrt_is_correctly_rounded_on_scalars_as_on_arrays():
+    values = np.random.default_rng(3).uniform(0.0, 2.0, 20_000)
+    assert [sqrt(v) for v in values] == np.sqrt(values).tolist()  # x ** 0.5 differs in ~1e-3 of these
