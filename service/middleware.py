@@ -139,8 +139,9 @@ def _is_json(content_type: bytes) -> bool:
 class BodyGuardMiddleware:
     """Refuses bodies over ``max_body_bytes`` (413) and non-JSON bodies (415) before any parsing.
 
-    A body with a declared Content-Length is judged by its headers: the HTTP server delivers exactly that many
-    bytes. A body without one (chunked) is buffered up to ``max_body_bytes`` and replayed to the app.
+    A body with a declared Content-Length and no Transfer-Encoding is judged by its headers: the HTTP server
+    delivers exactly that many bytes. Any other body (chunked, which takes precedence over a Content-Length,
+    RFC 9112 §6.3) is counted as it arrives, buffered up to ``max_body_bytes`` and replayed to the app.
     """
 
     def __init__(self, app: ASGIApp, max_body_bytes: int) -> None:
@@ -156,7 +157,7 @@ class BodyGuardMiddleware:
             await self._too_large(scope, receive, send)
             return
         json_body = _is_json(headers.get(b"content-type", b""))
-        if declared is not None:
+        if declared is not None and b"transfer-encoding" not in headers:
             if int(declared) and not json_body:
                 await self._not_json(scope, receive, send)
                 return

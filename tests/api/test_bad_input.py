@@ -213,3 +213,25 @@ async def test_review_regressions(client, path, body, status, field):
         assert response.status_code == 200, response.text
     else:
         assert_problem(response, status, field)
+
+
+async def test_a_content_length_beside_chunked_transfer_encoding_is_not_trusted(app):
+    """RFC 9112 §6.3: Transfer-Encoding overrides Content-Length, and h11 then delivers the whole chunked body;
+    the guard counts it (found by an outside review: a small declared length let any size through)."""
+    sent: list[dict] = []
+    messages = [{"type": "http.request", "body": b" " * 600_000, "more_body": True}] * 4
+    messages.append({"type": "http.request", "body": b"", "more_body": False})
+
+    async def receive():
+        return messages.pop(0)
+
+    async def send(message):
+        sent.append(message)
+
+    headers = [(b"content-type", b"application/json"), (b"content-length", b"100"),
+               (b"transfer-encoding", b"chunked")]
+    scope = {"type": "http", "asgi": {"version": "3.0"}, "http_version": "1.1", "method": "POST", "scheme": "http",
+             "path": M, "raw_path": M.encode(), "root_path": "", "query_string": b"", "headers": headers,
+             "server": ("testserver", 80), "client": ("127.0.0.1", 1)}
+    await app(scope, receive, send)
+    assert sent[0]["type"] == "http.response.start" and sent[0]["status"] == 413

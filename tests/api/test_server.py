@@ -74,6 +74,24 @@ def test_real_server_answers_physics_and_problems(server):
         assert client.get("/openapi.json").json()["info"]["title"] == "Rotor aeromechanics service"
 
 
+def test_real_server_counts_a_chunked_body_that_also_declares_a_length(server):
+    """A small Content-Length beside Transfer-Encoding: chunked must not let a body past the size limit."""
+    base, _ = server
+    host, port = base.removeprefix("http://").split(":")
+    head = (b"POST /v1/axial/momentum HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            b"Content-Length: 100\r\nTransfer-Encoding: chunked\r\n\r\n")
+    chunk = b"%x\r\n%s\r\n" % (262_144, b" " * 262_144)
+    with socket.create_connection((host, int(port)), timeout=10) as connection:
+        connection.sendall(head)
+        try:
+            for _ in range(8):  # 2 MiB, twice the default limit
+                connection.sendall(chunk)
+            connection.sendall(b"0\r\n\r\n")
+        except OSError:  # the server may answer and close before the whole body is sent
+            pass
+        assert connection.recv(64).startswith(b"HTTP/1.1 413")
+
+
 def test_sigterm_finishes_in_flight_requests_and_exits_cleanly(server):
     base, process = server
     collectives = [1.0 + 12.0 * i / 9999 for i in range(10_000)]
