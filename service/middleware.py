@@ -6,6 +6,7 @@ import bisect
 import itertools
 import logging
 import os
+import random
 import re
 import time
 from dataclasses import dataclass
@@ -44,16 +45,21 @@ class Metrics:
     def __init__(self) -> None:
         self._counts: dict[tuple[str, str, str], int] = {}
         self._latency: dict[tuple[str, str], list[float]] = {}  # per bucket and +Inf: count; then the sum [s]
+        self._created: dict[tuple, float] = {}  # when each label set was first seen (the _created series) [s]
         self.registry = CollectorRegistry()
         self.registry.register(self)
 
     def record(self, method: str, route: str, status: str, seconds: float) -> None:
         """Count the request and observe its latency [s]."""
         key = (method, route, status)
-        self._counts[key] = self._counts.get(key, 0) + 1
+        count = self._counts.get(key)
+        if count is None:
+            self._created[key] = time.time()
+        self._counts[key] = (count or 0) + 1
         histogram = self._latency.get(key[:2])
         if histogram is None:
             histogram = self._latency[key[:2]] = [0] * (len(self.BUCKETS) + 1) + [0.0]
+            self._created[key[:2]] = time.time()
         histogram[bisect.bisect_left(self.BUCKETS, seconds)] += 1  # the first bucket with seconds <= bound
         histogram[-1] += seconds
 
@@ -63,7 +69,7 @@ class Metrics:
             "rotor_http_requests", "HTTP requests answered", labels=["method", "route", "status"]
         )
         for labels, count in list(self._counts.items()):
-            requests.add_metric(labels, count)
+            requests.add_metric(labels, count, created=self._created[labels])
         latency = HistogramMetricFamily(
             "rotor_http_request_duration_seconds", "Time to answer a request [s]", labels=["method", "route"]
         )
@@ -71,6 +77,8 @@ class Metrics:
             cumulative = list(itertools.accumulate(histogram[:-1]))
             bounds = [*(str(float(b)) for b in self.BUCKETS), "+Inf"]
             latency.add_metric(labels, list(zip(bounds, cumulative, strict=True)), histogram[-1])
+            latency.add_sample(f"{latency.name}_created", dict(zip(("method", "route"), labels, strict=True)),
+                               self._created[labels])
         return [requests, latency]
 
 
@@ -79,18 +87,19 @@ class RequestContextMiddleware:
 
     def __init__(self, app: ASGIApp, metrics: Metrics, lifecycle: Lifecycle) -> None:
         self.app, self.metrics, self.lifecycle = app, metrics, lifecycle
-        # Request ids: 64 random bits naming this app instance, then a counter (no system call per request).
-        self._id_prefix, self._id_counter = os.urandom(8).hex(), itertools.count()
+        # Request ids: 128 random bits each, from a generator seeded by the OS (os.urandom per request is a system
+        # call; uuid4 makes one). Not secrets, and not sequential: they do not reveal the request volume.
+        self._ids = random.Random(os.urandom(32))
 
     def _request_id(self, headers: list[tuple[bytes, bytes]]) -> str:
-        """The client's X-Request-ID when it is safe to echo, else a new id."""
+        """The client's X-Request-ID (the last one, if repeated) when it is safe to echo, else a new id."""
+        incoming = None
         for name, value in headers:
             if name == b"x-request-id":
-                incoming = value.decode("latin-1")
-                if _SAFE_REQUEST_ID.match(incoming):
-                    return incoming
-                break
-        return f"{self._id_prefix}{next(self._id_counter):016x}"
+                incoming = value
+        if incoming is not None and _SAFE_REQUEST_ID.match(text := incoming.decode("latin-1")):
+            return text
+        return f"{self._ids.getrandbits(128):032x}"
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":

@@ -9,6 +9,7 @@ is bounded by entries and by the bytes its rotors hold (their numpy tables, esti
 
 from __future__ import annotations
 
+import math
 import threading
 from collections import OrderedDict
 from collections.abc import Callable, Hashable
@@ -33,12 +34,14 @@ def rotor_key(spec: BaseModel, airfoils: dict[str, BaseModel] | None) -> tuple:
 
 
 def _frozen(value):
+    if type(value) is float and value == 0.0:  # 0.0 == -0.0 in a tuple, but a -0.0 input can give -0.0 outputs
+        return float, math.copysign(1.0, value)
     if type(value) in _ATOMS:
         return value
     if isinstance(value, BaseModel):
-        return (type(value), *[v if type(v) in _ATOMS else _frozen(v) for v in value.__dict__.values()])
+        return (type(value), *[v if type(v) in _ATOMS and v != 0 else _frozen(v) for v in value.__dict__.values()])
     if isinstance(value, list | tuple):
-        return tuple([v if type(v) in _ATOMS else _frozen(v) for v in value])
+        return tuple([v if type(v) in _ATOMS and v != 0 else _frozen(v) for v in value])
     if isinstance(value, dict):
         return tuple((k, _frozen(v)) for k, v in value.items())
     hash(value)  # anything else must stand for itself (an enum member, say); a TypeError otherwise

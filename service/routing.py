@@ -9,7 +9,8 @@ FastAPI's handler. The OpenAPI document is unchanged: it is built from the same 
 
 What a client can tell apart from FastAPI's handler: bodies must be UTF-8 (RFC 8259 §8.1; a byte-order mark is
 ignored), where ``json.loads`` also guessed UTF-16 and UTF-32; JSON nested deeper than pydantic-core's 200 levels
-is a 400 rather than a 422; and a malformed body's reason is pydantic's ("Invalid JSON: ... at line 1 column 9").
+is a 400 rather than a 422; a malformed body's reason is pydantic's ("Invalid JSON: ... at line 1 column 9"); and
+a path with a trailing newline (``/livez%0A``) is a 404, where Starlette's ``^/livez$`` also matched it.
 """
 
 from __future__ import annotations

@@ -155,37 +155,43 @@ def absolute_temperature(value: Any) -> Any:
 
 
 def units_map(model: Any, prefix: str = "") -> dict[str, str]:
-    """The SI units map of a response model (the same paths as :func:`express`), without dumping it."""
-    always, optional, nested = _unit_plan(type(model), prefix)
-    units = dict(always)
-    for key, unit in optional:
-        if getattr(model, key) is not None:
-            units[f"{prefix}{key}"] = unit
-    for key in nested:
+    """The SI units map of a response model (the same paths, in the same order, as :func:`express`), without
+    dumping it."""
+    units: dict[str, str] = {}
+    for always, key, unit in _unit_plan(type(model), prefix):
+        if always:
+            units.update(always)
+            continue
         value = getattr(model, key)
-        for item in value if isinstance(value, list) else () if value is None else (value,):
+        if value is None:
+            continue
+        if unit is not None:
+            units[f"{prefix}{key}"] = unit
+            continue
+        for item in value if isinstance(value, list) else (value,):
             if isinstance(item, BaseModel):
                 units.update(units_map(item, f"{prefix}{key}."))
     return units
 
 
 @cache
-def _unit_plan(model_class: type[BaseModel], prefix: str) -> tuple[dict[str, str], tuple, tuple]:
-    """A response model class's fields that enter its units map, in order: ``{path: SI unit}`` of the dimensional
-    fields that cannot be None, (name, SI unit) of those that may be, and the names of fields that may hold
-    models."""
-    always, optional, nested = {}, [], []
+def _unit_plan(model_class: type[BaseModel], prefix: str) -> tuple[tuple[dict[str, str], str, str | None], ...]:
+    """A response model class's fields that enter its units map, in field order, as steps: a run of dimensional
+    fields that cannot be None, as ``({path: SI unit}, "", None)``; a dimensional field that may be None,
+    ``({}, name, SI unit)``; a field that may hold models, ``({}, name, None)``."""
+    steps: list[tuple[dict[str, str], str, str | None]] = []
     for key, field in model_class.model_fields.items():
         if key in SI_ONLY_BLOCKS or key in ("units", "models", "warnings"):
             continue
         if _holds_models(field.annotation):
-            nested.append(key)
+            steps.append(({}, key, None))
+        elif key in OUTPUT_UNITS and _admits_none(field.annotation):
+            steps.append(({}, key, OUTPUT_UNITS[key]))
         elif key in OUTPUT_UNITS:
-            if _admits_none(field.annotation):
-                optional.append((key, OUTPUT_UNITS[key]))
-            else:
-                always[f"{prefix}{key}"] = OUTPUT_UNITS[key]
-    return always, tuple(optional), tuple(nested)
+            if not steps or not steps[-1][0]:
+                steps.append(({}, "", None))
+            steps[-1][0][f"{prefix}{key}"] = OUTPUT_UNITS[key]
+    return tuple(steps)
 
 
 def _admits_none(annotation: Any) -> bool:

@@ -123,6 +123,8 @@ async def test_operations_endpoints(client):
 async def test_request_id_is_echoed(client):
     r = await client.get("/livez", headers={"x-request-id": "abc-123"})
     assert r.headers["x-request-id"] == "abc-123"
+    repeated = await client.get("/livez", headers=[("x-request-id", "first"), ("x-request-id", "second")])
+    assert repeated.headers["x-request-id"] == "second"  # the last, as a header dict would keep it
     unsafe = await client.get("/livez", headers={"x-request-id": "a b<script>"})  # not echoed: a new id instead
     assert len(unsafe.headers["x-request-id"]) == 32 and int(unsafe.headers["x-request-id"], 16) >= 0
 
@@ -157,12 +159,15 @@ def test_metrics_expose_what_prometheus_clients_own_metrics_would():
         counter.labels(method, route, status).inc()
         histogram.labels(method, route).observe(seconds)
 
-    def samples(reg):
-        return {(s.name, tuple(sorted(s.labels.items()))): s.value
-                for family in reg.collect() for s in family.samples if not s.name.endswith("_created")}
+    def samples(reg, created: bool):  # the _created series: times of the first observation, ms apart here
+        return {(s.name, tuple(sorted(s.labels.items()))): s.value for family in reg.collect()
+                for s in family.samples if s.name.endswith("_created") == created}
 
-    assert samples(ours.registry) == pytest.approx(samples(registry))
-    assert len(samples(registry)) == 3 + 2 * (len(Metrics.BUCKETS) + 3)
+    assert samples(ours.registry, False) == pytest.approx(samples(registry, False), rel=1e-12)
+    assert samples(ours.registry, True) == pytest.approx(samples(registry, True), abs=5.0)
+    assert len(samples(registry, False)) + len(samples(registry, True)) == 2 * 3 + 2 * (len(Metrics.BUCKETS) + 4)
+    ordered = [s.name for family in registry.collect() for s in family.samples]
+    assert [s.name for family in ours.registry.collect() for s in family.samples] == ordered
 
 
 @pytest.mark.parametrize("path", ["/v1/axial/blade-element", "/v1/axial/bemt"])

@@ -10,6 +10,7 @@ airfoils map.
 import httpx
 import pytest
 from fastapi.routing import APIRoute
+from starlette.routing import Match
 
 from service.config import Settings
 from service.examples import EXAMPLES, ROTOR
@@ -166,6 +167,8 @@ def test_rotor_keys_are_equal_exactly_when_the_validated_blocks_are():
         {**ROTOR, "chord": {**table, "values": [0.6, 0.41]}},
         {**ROTOR, "airfoil": {**ROTOR["airfoil"], "drag_coefficients": [0.0081, -0.0216, 0.41]}},
         {**ROTOR, "airfoil": {**ROTOR["airfoil"], "stall_angle": None}},
+        {**ROTOR, "airfoil": {**ROTOR["airfoil"], "drag_coefficients": [0.0, 0.0, 0.0]}},
+        {**ROTOR, "airfoil": {**ROTOR["airfoil"], "drag_coefficients": [-0.0, 0.0, 0.0]}},  # -0.0 can reach outputs
         {**ROTOR, "airfoil": {"ref": "main"}},
     ]
     keys = [key(v, {"main": ROTOR["airfoil"]} if "ref" in str(v) else None) for v in variants]
@@ -234,6 +237,8 @@ def test_lean_route_matching_agrees_with_fastapis(app):
     for route in lean:
         for scope in scopes:
             assert route.matches(dict(scope))[0] == APIRoute.matches(route, dict(scope))[0], (route.path, scope)
+        newline = {**scopes[0], "path": route.path + "\n"}  # the one documented difference: Starlette's $ matches
+        assert route.matches(newline)[0] is Match.NONE  # before a final newline; the lean route does not
 
 
 async def test_signatures_the_lean_handler_cannot_serve_fall_back_to_fastapis():

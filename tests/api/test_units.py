@@ -118,4 +118,5 @@ async def test_units_map_names_every_dimensional_field_as_the_dump_walk_does(cli
     """The units map (SI: built from per-class plans) against express() walking the dumped answer."""
     answer = (await client.request(method, path, json=body)).json()
     system = "us" if "units=us" in path else "si"
-    assert answer["units"] == express({k: v for k, v in answer.items() if k != "units"}, system)
+    walked = express({k: v for k, v in answer.items() if k != "units"}, system)
+    assert list(answer["units"].items()) == list(walked.items())  # the same paths, units and order
