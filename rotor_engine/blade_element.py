@@ -73,7 +73,7 @@ class BladeElementResult:
 
 def _momentum_inflow(ct, lam_c):
     """Uniform inflow closing C_T = 2λ(λ − λ_c), Eq. (2.3.33) nondimensional, for C_T > 0."""
-    return 0.5 * lam_c + np.sqrt(0.25 * lam_c**2 + 0.5 * ct)
+    return 0.5 * lam_c + sqrt(0.25 * lam_c * lam_c + 0.5 * ct)  # x * x: a scalar's x**2 goes through pow()
 
 
 def _thrust_coefficient(rotor, collective, lam_c, k: BladeMoments):
@@ -82,7 +82,7 @@ def _thrust_coefficient(rotor, collective, lam_c, k: BladeMoments):
     k1 = 0.5 * a * ((collective - zero_lift_angle(rotor.airfoil)) * k.s2 + k.t2)  # C_l = a(α − α0)
     k2 = 0.5 * a * k.s1
     p = k2 - 2.0 * lam_c
-    lam = (-p + sqrt(p**2 + 8.0 * positive_part(k1))) / 4.0  # root of 2λ² + (k2 − 2λ_c)λ − k1 = 0
+    lam = (-p + sqrt(p * p + 8.0 * positive_part(k1))) / 4.0  # root of 2λ² + (k2 − 2λ_c)λ − k1 = 0
     return k1 - k2 * lam, lam
 
 

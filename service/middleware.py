@@ -12,6 +12,7 @@ import time
 from dataclasses import dataclass
 
 from prometheus_client import CollectorRegistry
+from prometheus_client import metrics as prometheus_metrics
 from prometheus_client.core import CounterMetricFamily, HistogramMetricFamily
 from starlette.requests import Request
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
@@ -68,8 +69,10 @@ class Metrics:
         requests = CounterMetricFamily(
             "rotor_http_requests", "HTTP requests answered", labels=["method", "route", "status"]
         )
+        created = getattr(prometheus_metrics, "_use_created", True)  # as prometheus_client's own metrics decide:
+        # PROMETHEUS_DISABLE_CREATED_SERIES, or disable_created_metrics()
         for labels, count in list(self._counts.items()):
-            requests.add_metric(labels, count, created=self._created[labels])
+            requests.add_metric(labels, count, created=self._created[labels] if created else None)
         latency = HistogramMetricFamily(
             "rotor_http_request_duration_seconds", "Time to answer a request [s]", labels=["method", "route"]
         )
@@ -77,8 +80,9 @@ class Metrics:
             cumulative = list(itertools.accumulate(histogram[:-1]))
             bounds = [*(str(float(b)) for b in self.BUCKETS), "+Inf"]
             latency.add_metric(labels, list(zip(bounds, cumulative, strict=True)), histogram[-1])
-            latency.add_sample(f"{latency.name}_created", dict(zip(("method", "route"), labels, strict=True)),
-                               self._created[labels])
+            if created:
+                latency.add_sample(f"{latency.name}_created", dict(zip(("method", "route"), labels, strict=True)),
+                                   self._created[labels])
         return [requests, latency]
 
 
@@ -149,8 +153,8 @@ class BodyGuardMiddleware:
     """Refuses bodies over ``max_body_bytes`` (413) and non-JSON bodies (415) before any parsing.
 
     A body with a declared Content-Length and no Transfer-Encoding is judged by its headers: the HTTP server
-    delivers exactly that many bytes. Any other body (chunked, which takes precedence over a Content-Length,
-    RFC 9112 §6.3) is counted as it arrives, buffered up to ``max_body_bytes`` and replayed to the app.
+    delivers exactly that many bytes. Any other body (chunked, whose framing overrides a Content-Length, RFC 9112
+    §6.3) is counted as it arrives, buffered up to ``max_body_bytes`` and replayed to the app.
     """
 
     def __init__(self, app: ASGIApp, max_body_bytes: int) -> None:
@@ -161,12 +165,12 @@ class BodyGuardMiddleware:
             await self.app(scope, receive, send)
             return
         headers = dict(scope["headers"])
-        declared = headers.get(b"content-length")
+        declared = None if b"transfer-encoding" in headers else headers.get(b"content-length")  # RFC 9112 §6.3
         if declared is not None and (not declared.isdigit() or int(declared) > self.max_body_bytes):
             await self._too_large(scope, receive, send)
             return
         json_body = _is_json(headers.get(b"content-type", b""))
-        if declared is not None and b"transfer-encoding" not in headers:
+        if declared is not None:
             if int(declared) and not json_body:
                 await self._not_json(scope, receive, send)
                 return

@@ -144,6 +144,7 @@ async def test_generated_request_ids_are_distinct_and_differ_between_apps(app, c
 def test_metrics_expose_what_prometheus_clients_own_metrics_would():
     """The collector's counts and histograms against prometheus_client's Counter and Histogram fed the same
     requests (the reference implementation of the exposition semantics: buckets count observations <= le)."""
+    import prometheus_client
     from prometheus_client import CollectorRegistry, Counter, Histogram
 
     from service.middleware import Metrics
@@ -168,6 +169,12 @@ def test_metrics_expose_what_prometheus_clients_own_metrics_would():
     assert len(samples(registry, False)) + len(samples(registry, True)) == 2 * 3 + 2 * (len(Metrics.BUCKETS) + 4)
     ordered = [s.name for family in registry.collect() for s in family.samples]
     assert [s.name for family in ours.registry.collect() for s in family.samples] == ordered
+    prometheus_client.disable_created_metrics()  # PROMETHEUS_DISABLE_CREATED_SERIES: both leave _created out
+    try:
+        assert samples(ours.registry, True) == samples(registry, True) == {}
+        assert samples(ours.registry, False) == pytest.approx(samples(registry, False), rel=1e-12)
+    finally:
+        prometheus_client.enable_created_metrics()
 
 
 @pytest.mark.parametrize("path", ["/v1/axial/blade-element", "/v1/axial/bemt"])

@@ -215,11 +215,10 @@ async def test_review_regressions(client, path, body, status, field):
         assert_problem(response, status, field)
 
 
-async def test_a_content_length_beside_chunked_transfer_encoding_is_not_trusted(app):
-    """RFC 9112 §6.3: Transfer-Encoding overrides Content-Length, and h11 then delivers the whole chunked body;
-    the guard counts it (found by an outside review: a small declared length let any size through)."""
+async def _call_with_chunks(app, declared: bytes, chunks: list[bytes]) -> int:
+    """Status of a POST to M sent straight to the ASGI app as chunked, beside a declared Content-Length."""
     sent: list[dict] = []
-    messages = [{"type": "http.request", "body": b" " * 600_000, "more_body": True}] * 4
+    messages = [{"type": "http.request", "body": chunk, "more_body": True} for chunk in chunks]
     messages.append({"type": "http.request", "body": b"", "more_body": False})
 
     async def receive():
@@ -228,10 +227,18 @@ async def test_a_content_length_beside_chunked_transfer_encoding_is_not_trusted(
     async def send(message):
         sent.append(message)
 
-    headers = [(b"content-type", b"application/json"), (b"content-length", b"100"),
+    headers = [(b"content-type", b"application/json"), (b"content-length", declared),
                (b"transfer-encoding", b"chunked")]
     scope = {"type": "http", "asgi": {"version": "3.0"}, "http_version": "1.1", "method": "POST", "scheme": "http",
              "path": M, "raw_path": M.encode(), "root_path": "", "query_string": b"", "headers": headers,
              "server": ("testserver", 80), "client": ("127.0.0.1", 1)}
     await app(scope, receive, send)
-    assert sent[0]["type"] == "http.response.start" and sent[0]["status"] == 413
+    return sent[0]["status"]
+
+
+async def test_a_content_length_beside_chunked_transfer_encoding_is_not_trusted(app):
+    """RFC 9112 §6.3: Transfer-Encoding overrides Content-Length, and h11 then delivers the whole chunked body;
+    the guard counts it (found by an outside review: a small declared length let any size through), and a large
+    declared length does not refuse a small chunked body."""
+    assert await _call_with_chunks(app, b"100", [b" " * 600_000] * 4) == 413
+    assert await _call_with_chunks(app, b"99999999", [b'{"thrust": 1000, ', b'"radius": 1.0}']) == 200

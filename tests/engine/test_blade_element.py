@@ -221,15 +221,24 @@ FIELDS = ("thrust_coefficient", "torque_coefficient", "inflow_ratio", "collectiv
           "profile_drag_coefficient", "figure_of_merit", "thrust", "power", "profile_power", "induced_velocity")
 
 
+@pytest.mark.parametrize("zero_lift_deg", [0.0, -1.0])
 @pytest.mark.parametrize("given", ["collective", "thrust_coefficient"])
-def test_a_single_point_is_bit_for_bit_the_same_point_of_a_sweep(given):
+def test_a_single_point_is_bit_for_bit_the_same_point_of_a_sweep(given, zero_lift_deg):
     """Single points run on numpy scalars, sweeps on arrays: the arithmetic must round identically (a scalar's
-    x ** 0.5 and x ** 2 go through C pow(), which is not correctly rounded, where arrays use sqrt and x * x)."""
+    x ** 0.5 and x ** 2 go through C pow(), which is not correctly rounded, where arrays use sqrt and x * x).
+    Without tip loss only: Betz's iteration stops when every point of a sweep has converged, so a sweep's points
+    can take more steps than the same point alone and differ within TIP_LOSS_TOLERANCE."""
     rng = np.random.default_rng(7)
-    rotor = make_rotor(twist_deg=-8.0, root_cutout=0.1, drag=(0.0081, -0.0216, 0.4))
-    values = rng.uniform(4.0, 12.0, 1500) if given == "collective" else rng.uniform(0.001, 0.012, 1500)
-    climb = rng.uniform(0.0, 4.0, values.size)  # climb ratio <= 0.02: positive thrust at every collective
-    values = np.radians(values) if given == "collective" else values
+    rotor = Rotor(RADIUS, BLADES, tapered_chord(CHORD), linear_twist(np.radians(-8.0)), 0.1,
+                  LinearAirfoil(A, (0.0081, -0.0216, 0.4), zero_lift_angle=np.radians(zero_lift_deg)))
+    if given == "collective":  # climb ratio <= 0.02: positive thrust at every collective
+        values, climb = np.radians(rng.uniform(4.0, 12.0, 4000)), rng.uniform(0.0, 4.0, 4000)
+    else:
+        values, climb = rng.uniform(0.001, 0.012, 4000), rng.uniform(0.0, 12.0, 4000)
+    # and the points where an outside review found scalar and array rounding apart
+    found = {"collective": (0.06575645382229692, 3.1650722272656706),
+             "thrust_coefficient": (0.0028130636847323504, 6.535261911080026)}[given]
+    values, climb = np.append(values, found[0]), np.append(climb, found[1])
     sweep = uniform_inflow_bet(rotor, 25.0, 1.225, climb_rate=climb, **{given: values})
     for i in range(values.size):
         single = uniform_inflow_bet(rotor, 25.0, 1.225, climb_rate=float(climb[i]), **{given: float(values[i])})
