@@ -102,7 +102,9 @@ def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: Bla
     makes the tip sections carry negative lift (a shorter B then gives more thrust). Where F has several roots
     this finds the first one reached from C_T(B = 1). Points with C_T(B = 1) ≤ 0 keep it and B = 1, and the
     caller refuses them, even where a shorter Betz blade would give positive thrust: Betz's lightly loaded
-    rotor (§2.4) starts from the whole blade's thrust.
+    rotor (§2.4) starts from the whole blade's thrust. A sweep steps until all its points have converged, so a
+    point of a sweep may take more steps than the same point alone: the two agree to TIP_LOSS_TOLERANCE, not to
+    the last bit (without tip loss they agree bit for bit).
     """
     ct, lam = _thrust_coefficient(rotor, collective, lam_c, whole_blade)
     if tip_model is TIP_LOSS_MODELS["none"][0]:
