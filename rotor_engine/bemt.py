@@ -594,6 +594,9 @@ def _result(s: _Setup, raw, air_density, on_failure) -> BemtResult:
     x0 = s.rotor.root_cutout
     lam_mom = 0.5 * lam_c + np.sqrt(0.25 * lam_c**2 + 0.5 * ct)  # Eq. (2.3.33) solved for λ
     cp_ideal = ct * lam_mom  # C_T^1.5/√2 in hover, Eq. (2.2.21)
+    ideal_induced = ct * (lam_mom - lam_c)  # C_T λ_i of momentum theory; underflows to 0 as C_T -> 0
+    kappa = np.divide(raw["cpi"], ideal_induced, out=np.full(np.broadcast(raw["cpi"], ideal_induced).shape, np.nan),
+                      where=ideal_induced > 0.0)  # undefined (NaN, refused by the service) without induced power
     cpc = lam_c * ct
     cq = raw["cq"]
     sigma_mean = s.solidity
@@ -640,7 +643,7 @@ def _result(s: _Setup, raw, air_density, on_failure) -> BemtResult:
         profile_power_coefficient=raw["cp0"],
         ideal_power_coefficient=cp_ideal,
         figure_of_merit=cp_ideal / cq,  # Eq. (2.2.26) in hover
-        induced_power_factor=raw["cpi"] / (ct * (lam_mom - lam_c)),
+        induced_power_factor=kappa,
         inflow_ratio=2.0 * ((lam * x) @ w) / (1.0 - x0**2),
         ct_over_sigma=ct / sigma_mean,
         **dimensional_totals(ct, cq, raw["cpi"], raw["cp0"], cpc, air_density, s.rotor.radius, s.tip_speed),

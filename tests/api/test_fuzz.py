@@ -152,6 +152,12 @@ FINDINGS = [
     ("POST /v1/autorotation", {"rotor": {"radius": 0.4, "blade_count": 4, "chord": 0.4, "twist": -2.0,
                                          "tip_speed": 2.0, "airfoil": {"lift_curve_slope": 1e-15}},
                                "weight": 0.4, "collective": -2.0}),
+    # found by the guard-rail property test: a twist of 4.5e-228 deg at zero collective gives C_T ~ 1e-230, whose
+    # ideal induced power C_T lambda_i underflows to 0: kappa = 0/0 -> RuntimeWarning -> 500 under filterwarnings;
+    # fixed by leaving kappa undefined (NaN) there, which the service answers as a 422 naming the field
+    ("POST /v1/axial/bemt", {"rotor": {"radius": 1.0, "blade_count": 1, "chord": 1.0,
+                                       "twist": 4.5486061683091316e-228, "tip_speed": 100.0},
+                             "collective": 0.0, "climb_rate": 0.0}),
 ]
 
 
