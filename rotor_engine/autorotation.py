@@ -34,6 +34,9 @@ from .rotor import Rotor
 
 #: Largest stalled fraction of the blade for which autorotation can be sustained (§2.7) [-].
 STALLED_FRACTION_LIMIT = 0.40
+#: Tip speed beyond which autorotation results are flagged [m/s]: the tip is supersonic there (M ≈ 1.2 at ISA sea
+#: level) and compressibility, which these incompressible models ignore, dominates.
+FAST_TIP_SPEED = 400.0
 #: Largest number of collectives per call (the descent-rate inversion loops over points).
 MAX_POINTS = 2000
 #: Fixed-point tolerance and iteration limit of C_d0(ᾱ) [-].
@@ -202,6 +205,14 @@ def _stations(rotor: Rotor, collective, lam, cd0, stall):
     return x_e, x_s
 
 
+def fast_tip_warnings(tip_speed) -> list[str]:
+    """The warning for tip speeds [m/s] that carry the weight beyond :data:`FAST_TIP_SPEED` (none otherwise)."""
+    if np.any(np.asarray(tip_speed) > FAST_TIP_SPEED):
+        return [f"the tip speed that carries the weight exceeds {FAST_TIP_SPEED:.0f} m/s at some collectives: "
+                "compressibility, which the model ignores, dominates there"]
+    return []
+
+
 def vertical_autorotation(
     rotor: Rotor,
     air_density: float,
@@ -344,6 +355,7 @@ def vertical_autorotation(
     if not np.all(curve.momentum_valid):
         warnings.append("some points lie in the turbulent wake state: momentum theory is invalid there, the "
                         f"{record.name} empirical curve gives the descent rate (unsteady flow)")
+    warnings += fast_tip_warnings(tip_speed)
     reshape = lambda v: np.reshape(v, shape)  # noqa: E731
     return VerticalAutorotationResult(
         collective=reshape(theta),

@@ -64,7 +64,7 @@ from typing import Literal
 
 import numpy as np
 
-from .autorotation import STALLED_FRACTION_LIMIT
+from .autorotation import STALLED_FRACTION_LIMIT, fast_tip_warnings
 from .bemt import MIN_STATIONS, STATION_SPACINGS, TIP_LOSS_MODELS, SpanwiseLoads, check_failure_mode
 from .descent import (
     DEFAULT_MODEL,
@@ -1101,6 +1101,7 @@ def bemt_autorotation(
         warnings.append(f"the disk lies in the turbulent wake or vortex ring state at operating point(s) "
                         f"{offending_indices(~curve.momentum_valid)}: momentum theory is invalid for the disk "
                         f"there (unsteady flow), the {ctx.record.name} curve closes the annuli")
+    warnings += fast_tip_warnings(tip_speed)
     return BemtAutorotationResult(
         collective=theta,
         climb_inflow_ratio=lam_c,

@@ -192,6 +192,8 @@ class ClimbRateResult:
         v at the exact climb rate [m/s].
     hover_induced_velocity : ndarray
         v_h [m/s].
+    warnings : tuple of str
+        Validity warnings: the small-climb approximation used beyond :data:`SMALL_CLIMB_LIMIT`.
     """
 
     climb_rate: np.ndarray
@@ -201,6 +203,7 @@ class ClimbRateResult:
     small_climb_valid: np.ndarray
     induced_velocity: np.ndarray
     hover_induced_velocity: np.ndarray
+    warnings: tuple[str, ...] = ()
 
 
 def _exact_climb(p, kappa):
@@ -273,6 +276,9 @@ def climb_rate_from_excess_power(
         small_climb_valid=p < SMALL_CLIMB_LIMIT,
         induced_velocity=w * v_h,
         hover_induced_velocity=v_h,
+        warnings=() if np.all(p < SMALL_CLIMB_LIMIT) else (
+            f"small-climb approximation used beyond dP/(T v_h) = {SMALL_CLIMB_LIMIT:g} at some points: use the exact "
+            "climb_rate",),
     )
 
 

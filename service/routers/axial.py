@@ -239,7 +239,7 @@ async def axial_climb(body: ClimbRequest, request: Request, units: UnitSystem = 
                 profile_power=None,
                 hover_power=None,
                 models=models,
-                warnings=_small_climb_warning(result.small_climb_valid),
+                warnings=list(result.warnings),
                 atmosphere=convert.atmosphere_out(air),
             ),
             units,
@@ -284,12 +284,6 @@ async def axial_climb(body: ClimbRequest, request: Request, units: UnitSystem = 
         ),
         units,
     )
-
-
-def _small_climb_warning(valid) -> list[str]:
-    if valid.all():
-        return []
-    return ["small-climb approximation used beyond dP/(T v_h) = 0.1 at some points: use the exact climb_rate"]
 
 
 #: The BEMT solver's iteration cap per solve, and the most solves a thrust trim may take (typically ~7).

@@ -13,7 +13,6 @@ from ..config import settings_of
 from ..execution import compute
 from ..rotor_cache import rotors_of
 from ..routing import topic_router
-from ..schemas.common import MAX_TIP_SPEED
 from ..schemas.descent import (
     AutorotationDistribution,
     AutorotationRequest,
@@ -169,7 +168,7 @@ async def vertical_autorotation(
             if body.method == "bemt"
             else convert.per_point(result.profile_drag_coefficient, sweep, name="profile_drag_coefficient"),
             models=_AUTOROTATION_MODELS[body.method] | {"induced_velocity": _model_note(body.induced_velocity_model)},
-            warnings=list(result.warnings) + _fast_tip_warning(result.tip_speed),
+            warnings=list(result.warnings),
             atmosphere=convert.atmosphere_out(air),
         ),
         units,
@@ -206,15 +205,6 @@ def _autorotate(body: AutorotationRequest, rotor: Rotor, air_density: float):
             tip_loss=body.tip_loss,
         )
     return autorotation.vertical_autorotation(rotor, air_density, body.weight, collective, body.induced_velocity_model)
-
-
-def _fast_tip_warning(tip_speed) -> list[str]:
-    if np.any(tip_speed > MAX_TIP_SPEED):
-        return [
-            f"the tip speed that carries the weight exceeds {MAX_TIP_SPEED:.0f} m/s at some collectives: "
-            "compressibility, which the model ignores, dominates there"
-        ]
-    return []
 
 
 _ENVELOPE_FIELDS = {

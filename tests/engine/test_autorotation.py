@@ -205,3 +205,19 @@ def test_property_regions_partition_the_blade(collective):
     assert 0 < float(result.equilibrium_station) < 1 and float(result.inflow_ratio) < 0
     assert result.flight_state in ("turbulent_wake", "windmill_brake")
     assert bool(result.sustainable) == (float(result.stalled_fraction) <= 0.40)
+
+
+def test_a_tip_speed_past_the_compressible_limit_is_flagged_by_both_methods():
+    """T = W fixes ΩR = √(W/(ρ A C_T)), §2.7: a weight 100× heavier needs a 10× faster tip. Flagged beyond
+    FAST_TIP_SPEED, where the tip is supersonic and these incompressible models stop holding."""
+    from rotor_engine.autorotation import FAST_TIP_SPEED
+    from rotor_engine.bemt_descent import bemt_autorotation
+
+    for solve in (vertical_autorotation, bemt_autorotation):
+        light = solve(notes_rotor(), RHO, WEIGHT, math.radians(2.0), "young")
+        heavy = solve(notes_rotor(), RHO, 100.0 * WEIGHT, math.radians(2.0), "young")
+        light_tip, heavy_tip = np.ravel(light.tip_speed)[0], np.ravel(heavy.tip_speed)[0]
+        assert heavy_tip == pytest.approx(10.0 * light_tip, rel=1e-6)
+        assert light_tip < FAST_TIP_SPEED < heavy_tip
+        flagged = [w for w in heavy.warnings if "compressibility" in w]
+        assert len(flagged) == 1 and not any("compressibility" in w for w in light.warnings), solve.__name__

@@ -138,3 +138,16 @@ def test_induced_power_factor_range():
 def test_negative_climb_rate_rejected():
     with pytest.raises(OutsideValidityError, match="climb_rate >= 0"):
         climb_power(WEIGHT, RADIUS, RHO, -1.0)
+
+
+def test_the_small_climb_approximation_is_flagged_from_its_limit_on():
+    """p = ΔP/(T v_h) < SMALL_CLIMB_LIMIT is where Eq. (2.3.34) holds; beyond it the result says so."""
+    from rotor_engine.momentum import hover_induced_velocity
+
+    weight = 1.0e4
+    power = weight * float(hover_induced_velocity(weight, np.pi, 1.225))  # T v_h: p = 1 at this excess power
+    within = climb_rate_from_excess_power(weight, 1.0, 1.225, [0.0, 0.5 * SMALL_CLIMB_LIMIT * power])
+    beyond = climb_rate_from_excess_power(weight, 1.0, 1.225, [0.0, 2.0 * SMALL_CLIMB_LIMIT * power])
+    assert within.small_climb_valid.all() and within.warnings == ()
+    assert beyond.small_climb_valid.tolist() == [True, False] and len(beyond.warnings) == 1
+    assert f"{SMALL_CLIMB_LIMIT:g}" in beyond.warnings[0]
