@@ -17,12 +17,19 @@ tip_speed = st.floats(80.0, 260.0)
 climb_rate = st.floats(0.0, 20.0)
 thrust = st.floats(10.0, 2e5)
 density = st.floats(0.5, 1.4)
-drag = st.tuples(st.floats(0.006, 0.012), st.floats(-0.03, 0.0), st.floats(0.0, 0.8))
 tip_loss = st.sampled_from(["none", "betz"])
+
+
+@st.composite
+def drag(draw) -> tuple[float, float, float]:
+    """A drag polynomial (δ0, δ1, δ2) with C_d0 >= 0 at every angle, as the API requires: δ1² <= 4 δ0 δ2. (Without
+    that, the long profile found figures of merit above 1 from negative profile power.)"""
+    d0, d2 = draw(st.floats(0.006, 0.012)), draw(st.floats(0.0, 0.8))
+    return d0, draw(st.floats(-min(0.03, 2.0 * np.sqrt(d0 * d2)), 0.0)), d2
 
 
 @st.composite
 def rotors(draw) -> Rotor:
     r, b, s = draw(radius), draw(blade_count), draw(solidity)
     return Rotor(r, b, tapered_chord(s * np.pi * r / b), linear_twist(np.radians(draw(twist_deg))),
-                 draw(root_cutout), LinearAirfoil(draw(lift_curve_slope), draw(drag)))
+                 draw(root_cutout), LinearAirfoil(draw(lift_curve_slope), draw(drag())))
