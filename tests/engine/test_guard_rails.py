@@ -24,8 +24,12 @@ def _bemt_or_reject(rotor, tip_speed, collective, climb, tip_loss):
         reject()
 
 
+#: Collectives on a 1e-4 deg grid: distinct ones differ enough for C_T to rise by more than rounding (the long
+#: profile drew two collectives one ulp apart, whose C_T are equal).
+DISTINCT_COLLECTIVE = s.collective_deg.map(lambda deg: round(deg, 4))
+
 @settings(max_examples=60)
-@given(s.rotors(), st.lists(s.collective_deg, min_size=2, max_size=6, unique=True), s.tip_speed,
+@given(s.rotors(), st.lists(DISTINCT_COLLECTIVE, min_size=2, max_size=6, unique=True), s.tip_speed,
        st.floats(0.0, 5.0), st.sampled_from(["prandtl", "none"]))
 def test_bemt_figure_of_merit_at_most_one_and_thrust_monotonic_in_collective(rotor, collectives, tip_speed, climb,
                                                                              tip_loss):
@@ -35,7 +39,7 @@ def test_bemt_figure_of_merit_at_most_one_and_thrust_monotonic_in_collective(rot
     assert np.all(np.diff(r.thrust_coefficient) > 0)
 
 
-@given(s.rotors(), st.lists(s.collective_deg, min_size=2, max_size=6, unique=True), s.tip_speed, s.climb_rate)
+@given(s.rotors(), st.lists(DISTINCT_COLLECTIVE, min_size=2, max_size=6, unique=True), s.tip_speed, s.climb_rate)
 def test_uniform_bet_energy_balance_and_monotonic_thrust(rotor, collectives, tip_speed, climb):
     theta = np.radians(np.sort(collectives))
     try:
