@@ -594,7 +594,7 @@ def _result(s: _Setup, raw, air_density, on_failure) -> BemtResult:
     x0 = s.rotor.root_cutout
     lam_mom = 0.5 * lam_c + np.sqrt(0.25 * lam_c**2 + 0.5 * ct)  # Eq. (2.3.33) solved for λ
     cp_ideal = ct * lam_mom  # C_T^1.5/√2 in hover, Eq. (2.2.21)
-    ideal_induced = ct * (lam_mom - lam_c)  # C_T λ_i of momentum theory; underflows to 0 as C_T -> 0
+    ideal_induced = ct * (0.5 * ct / lam_mom)  # C_T λ_i, λ_i = C_T/(2λ) without λ − λ_c's cancellation in climb
     kappa = np.divide(raw["cpi"], ideal_induced, out=np.full(np.broadcast(raw["cpi"], ideal_induced).shape, np.nan),
                       where=ideal_induced > 0.0)  # undefined (NaN, refused by the service) without induced power
     cpc = lam_c * ct

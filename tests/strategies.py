@@ -25,7 +25,7 @@ def drag(draw) -> tuple[float, float, float]:
     """A drag polynomial (δ0, δ1, δ2) with C_d0 >= 0 at every angle, as the API requires: δ1² <= 4 δ0 δ2. (Without
     that, the long profile found figures of merit above 1 from negative profile power.)"""
     d0, d2 = draw(st.floats(0.006, 0.012)), draw(st.floats(0.0, 0.8))
-    return d0, draw(st.floats(-min(0.03, 2.0 * np.sqrt(d0 * d2)), 0.0)), d2
+    return d0, draw(st.floats(-min(0.03, 0.999 * 2.0 * np.sqrt(d0 * d2)), 0.0)), d2  # 0.999: rounding margin
 
 
 @st.composite

@@ -21,11 +21,14 @@ xfail narrowly (see there).
 ``FUZZ_EXAMPLES`` sets hypothesis's ``max_examples`` per operation (default 100: about 9,000 requests, 25–45 s
 on 2 cores). A longer run (1,000: ~13,000 requests, about 2.5 minutes), and one operation only::
 
-    FUZZ_EXAMPLES=1000 python3 tasks.py test tests/api/test_fuzz.py
-    FUZZ_EXAMPLES=5000 python3 tasks.py test tests/api/test_fuzz.py -k bemt
+    FUZZ_EXAMPLES=1000 HYPOTHESIS_PROFILE=long python3 tasks.py test tests/api/test_fuzz.py
+    FUZZ_EXAMPLES=5000 HYPOTHESIS_PROFILE=long python3 tasks.py test tests/api/test_fuzz.py -k bemt
 
-A failure prints the (shrunk) request as a ``curl`` command and the exception or response; hypothesis keeps it
-in ``.hypothesis/`` and replays it first on the next run. ``--hypothesis-seed=N`` repeats a run exactly.
+The default (``ci``) hypothesis profile is derandomized: every run draws the same cases, keeps no example
+database and ignores ``--hypothesis-seed``. ``HYPOTHESIS_PROFILE=long`` draws at random, and then a failure is
+kept in ``.hypothesis/`` and replayed first on the next run, and ``--hypothesis-seed=N`` repeats a run exactly.
+A failure prints the (shrunk) request as a ``curl`` command and the exception or response; add a request it
+finds to ``FINDINGS`` below so that every run replays it.
 Against a live server (production settings, where the engine's RuntimeWarnings are not errors), the CLI::
 
     schemathesis run http://127.0.0.1:8000/openapi.json --exclude-path-regex '^/(metrics|docs|redoc)' \
