@@ -39,7 +39,7 @@ from .errors import (
     offending_indices,
     require,
 )
-from .momentum import dimensional_totals
+from .momentum import dimensional_totals, momentum_inflow_ratio
 from .rotor import Rotor
 
 #: Floor on |λ| in the tip-loss exponent and on denominators, so nothing divides by zero [-].
@@ -592,7 +592,7 @@ def _result(s: _Setup, raw, air_density, on_failure) -> BemtResult:
     lam = raw["lam"]
     x, w = s.x, s.weight
     x0 = s.rotor.root_cutout
-    lam_mom = 0.5 * lam_c + np.sqrt(0.25 * lam_c**2 + 0.5 * ct)  # Eq. (2.3.33) solved for λ
+    lam_mom = momentum_inflow_ratio(ct, lam_c)  # Eq. (2.3.33) solved for λ
     cp_ideal = ct * lam_mom  # C_T^1.5/√2 in hover, Eq. (2.2.21)
     ideal_induced = ct * (0.5 * ct / lam_mom)  # C_T λ_i, λ_i = C_T/(2λ) without λ − λ_c's cancellation in climb
     kappa = np.divide(raw["cpi"], ideal_induced, out=np.full(np.broadcast(raw["cpi"], ideal_induced).shape, np.nan),
@@ -836,7 +836,7 @@ def bemt_trim(
     bottom = -top
     # start: the uniform-inflow BET inverse θ_0.75 = 6C_T/(σa) + (3/2)λ, λ from momentum (the notes'
     # θ₀ = 6C_T/(σa) + (3/2)√(C_T/2) in hover, §2.2), then a probe TRIM_PROBE toward the root
-    lam_mom = 0.5 * lam_c + np.sqrt(0.25 * lam_c**2 + 0.5 * target)  # Eq. (2.3.33)
+    lam_mom = momentum_inflow_ratio(target, lam_c)  # Eq. (2.3.33)
     guess = 6.0 * target / (s.solidity * rotor.airfoil.lift_curve_slope) + 1.5 * lam_mom
     guess = np.clip(guess, bottom, top)
     f_guess = excess(guess)

@@ -18,7 +18,7 @@ import numpy as np
 
 from .airfoil import section_drag_coefficient, zero_lift_angle
 from .errors import ConvergenceError, OutsideValidityError, RotorEngineError, require
-from .momentum import dimensional_totals
+from .momentum import dimensional_totals, momentum_inflow_ratio
 from .operating import as_float, broadcast, ones_like, positive_part, sqrt
 from .rotor import BladeMoments, Rotor, blade_moments
 
@@ -69,11 +69,6 @@ class BladeElementResult:
     solidity: float
     iterations: int
     warnings: tuple[str, ...]
-
-
-def _momentum_inflow(ct, lam_c):
-    """Uniform inflow closing C_T = 2λ(λ − λ_c), Eq. (2.3.33) nondimensional, for C_T > 0."""
-    return 0.5 * lam_c + sqrt(0.25 * lam_c * lam_c + 0.5 * ct)  # x * x: a scalar's x**2 goes through pow()
 
 
 def _thrust_coefficient(rotor, collective, lam_c, k: BladeMoments):
@@ -202,7 +197,7 @@ def uniform_inflow_bet(
         name = "thrust" if thrust is not None else "thrust_coefficient"
         require(ct > 0, OutsideValidityError, "thrust must be positive", parameter=name)
         ct, lam_c = broadcast(ct, climb_rate / tip_speed)
-        lam = _momentum_inflow(ct, lam_c)
+        lam = momentum_inflow_ratio(ct, lam_c)
         tip = tip_model(ct, rotor.blade_count)
         thrusting = whole_blade if tip_loss == "none" else blade_moments(rotor, tip)
         collective = _collective_from_ct(rotor, ct, lam, thrusting)

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import OutsideValidityError, require
+from .operating import sqrt
 
 
 def hover_induced_velocity(thrust, disk_area, air_density):
@@ -55,6 +56,14 @@ def dimensional_totals(ct, cq, induced, profile, climb, air_density, rotor_radiu
     if climb is not None:
         totals["climb_power"] = climb * power_scale
     return totals
+
+
+def momentum_inflow_ratio(thrust_coefficient, climb_inflow_ratio):
+    """Uniform inflow λ = (V_c + v)/(ΩR) [-] closing C_T = 2λ(λ − λ_c), Eq. (2.3.33) nondimensional:
+    λ = λ_c/2 + √(λ_c²/4 + C_T/2), for C_T ≥ 0 and λ_c = V_c/(ΩR) ≥ 0 (hover: λ_h = √(C_T/2), Eq. 1.1.9). The two
+    broadcast; a single point stays a numpy scalar and rounds as the same point of a sweep."""
+    lam_c = climb_inflow_ratio
+    return 0.5 * lam_c + sqrt(0.25 * lam_c * lam_c + 0.5 * thrust_coefficient)  # x * x: a scalar's x**2 uses pow()
 
 
 def climb_induced_velocity_ratio(climb_ratio):

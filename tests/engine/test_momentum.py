@@ -84,3 +84,15 @@ def test_dimensional_totals_follow_the_coefficient_definitions():
     parts = totals["induced_power"] + totals["profile_power"] + totals["climb_power"]
     assert parts == pytest.approx(totals["power"], rel=1e-12)  # Eq. (2.2.17): the parts add up
     assert "climb_power" not in dimensional_totals(0.004, 0.0003, 0.0002, 0.0001, None, 1.225, 8.0, 200.0)
+
+
+def test_momentum_inflow_ratio_closes_eq_2_3_33_and_gives_lambda_h_in_hover():
+    from rotor_engine.momentum import momentum_inflow_ratio
+
+    ct = np.array([0.002, 0.006, 0.01])
+    np.testing.assert_allclose(momentum_inflow_ratio(ct, 0.0), np.sqrt(ct / 2.0), rtol=1e-15)  # Eq. (1.1.9)
+    lam_c = np.array([0.01, 0.05, 0.2])
+    lam = momentum_inflow_ratio(ct, lam_c)
+    np.testing.assert_allclose(2.0 * lam * (lam - lam_c), ct, rtol=1e-12)  # C_T = 2λ(λ − λ_c), Eq. (2.3.33)
+    single = momentum_inflow_ratio(np.float64(0.006), np.float64(0.05))
+    assert type(single) is np.float64 and single == lam[1]
