@@ -76,9 +76,9 @@ class Metrics:
         latency = HistogramMetricFamily(
             "rotor_http_request_duration_seconds", "Time to answer a request [s]", labels=["method", "route"]
         )
+        bounds = [*(str(float(b)) for b in self.BUCKETS), "+Inf"]
         for labels, histogram in list(self._latency.items()):
             cumulative = list(itertools.accumulate(histogram[:-1]))
-            bounds = [*(str(float(b)) for b in self.BUCKETS), "+Inf"]
             latency.add_metric(labels, list(zip(bounds, cumulative, strict=True)), histogram[-1])
             if created:
                 latency.add_sample(f"{latency.name}_created", dict(zip(("method", "route"), labels, strict=True)),

@@ -81,6 +81,8 @@ US_UNITS = {
 US_RATE_FIELDS = {"climb_rate", "descent_rate", "small_climb_rate", "climb_rate_intervals"}
 #: Nested blocks whose numbers are inputs for other endpoints (always SI), never converted.
 SI_ONLY_BLOCKS = {"rotor"}
+#: Answer fields the units map passes over: those blocks, and the maps and lists of text.
+_NO_UNITS = SI_ONLY_BLOCKS | {"units", "models", "warnings"}
 
 
 @lru_cache(maxsize=1)
@@ -181,7 +183,7 @@ def _unit_plan(model_class: type[BaseModel], prefix: str) -> tuple[tuple[dict[st
     ``({}, name, SI unit)``; a field that may hold models, ``({}, name, None)``."""
     steps: list[tuple[dict[str, str], str, str | None]] = []
     for key, field in model_class.model_fields.items():
-        if key in SI_ONLY_BLOCKS or key in ("units", "models", "warnings"):
+        if key in _NO_UNITS:
             continue
         if _holds_models(field.annotation):
             steps.append(({}, key, None))
@@ -218,7 +220,7 @@ def express(data: dict[str, Any], system: UnitSystem, prefix: str = "") -> dict[
     units: dict[str, str] = {}
     for key, value in data.items():
         path = f"{prefix}{key}"
-        if key in SI_ONLY_BLOCKS or key in ("units", "models", "warnings") or value is None:
+        if key in _NO_UNITS or value is None:
             continue
         if isinstance(value, dict):
             units.update(express(value, system, f"{path}."))
