@@ -155,8 +155,8 @@ def run_ours(case: dict, points: int, repeats: int) -> dict:
     import numpy as np
 
     sys.path.insert(0, str(ROOT))
-    from rotor_engine.airfoil import LinearAirfoil
-    from rotor_engine.bemt import bemt
+    from rotor_engine.airfoils.models import LinearAirfoil
+    from rotor_engine.axial.bemt import bemt
     from rotor_engine.rotor import Rotor, linear_twist, tapered_chord
 
     rotor = Rotor(case["radius"], case["blades"], tapered_chord(case["chord"]),

@@ -150,7 +150,7 @@ def service_vs_bare(duration: float, connections: int, rounds: int = 3) -> list[
 
 
 def sweep_vs_engine() -> list[tuple[str, str]]:
-    from rotor_engine.blade_element import uniform_inflow_bet
+    from rotor_engine.axial.blade_element import uniform_inflow_bet
     from service import convert
     from service.config import Settings
     from service.main import create_app
@@ -182,8 +182,8 @@ def sweep_vs_engine() -> list[tuple[str, str]]:
 
 def bemt_batched() -> list[tuple[str, str]]:
     from benchmarks.minimal_bemt import minimal_bemt
-    from rotor_engine.airfoil import LinearAirfoil
-    from rotor_engine.bemt import bemt
+    from rotor_engine.airfoils.models import LinearAirfoil
+    from rotor_engine.axial.bemt import bemt
     from rotor_engine.rotor import Rotor, linear_twist, tapered_chord
 
     radius, blades, chord, twist, omega, rho = 8.0, 4, 0.6283, np.radians(-8.0), 25.0, 1.225

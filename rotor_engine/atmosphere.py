@@ -17,7 +17,7 @@ from functools import lru_cache
 import numpy as np
 from ambiance import Atmosphere
 
-from .errors import OutsideValidityError
+from rotor_engine.errors import OutsideValidityError
 
 #: Specific gas constant of dry air [J/(kg K)], as used by ICAO Doc 7488.
 GAS_CONSTANT_AIR = 287.05287

@@ -15,8 +15,8 @@ from typing import NamedTuple, Protocol
 
 import numpy as np
 
-from .airfoil import Airfoil, LinearAirfoil
-from .errors import OutsideValidityError
+from rotor_engine.airfoils.models import Airfoil, LinearAirfoil
+from rotor_engine.errors import OutsideValidityError
 
 #: Reference station of the collective pitch and of the reference chord [-].
 REFERENCE_STATION = 0.75

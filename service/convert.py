@@ -7,8 +7,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from rotor_engine import atmosphere, c81, xfoil
-from rotor_engine.airfoil import AirfoilFileError, LinearAirfoil, SectionedAirfoil, TableAirfoil
+from rotor_engine import atmosphere
+from rotor_engine.airfoils import c81, xfoil
+from rotor_engine.airfoils.models import AirfoilFileError, LinearAirfoil, SectionedAirfoil, TableAirfoil
 from rotor_engine.errors import RotorEngineError
 from rotor_engine.rotor import Linear, Rotor, Tabulated, linear_twist, tapered_chord
 

@@ -15,10 +15,10 @@ from . import units
 from .config import Settings, get_settings
 from .errors import install_handlers
 from .examples import add_to_openapi
-from .middleware import BodyGuardMiddleware, Lifecycle, Metrics, RequestContextMiddleware
+from .http.middleware import BodyGuardMiddleware, Lifecycle, Metrics, RequestContextMiddleware
+from .http.routing import operation_id
 from .rotor_cache import RotorCache
 from .routers import airfoils, axial, descent, design, ground_effect, health
-from .routing import operation_id
 
 API_VERSION = "0.1.0"
 DESCRIPTION = """Rotor performance over HTTP: momentum and blade element analyses of rotors in axial flight,

@@ -3,7 +3,7 @@
 import numpy as np
 from hypothesis import strategies as st
 
-from rotor_engine.airfoil import LinearAirfoil
+from rotor_engine.airfoils.models import LinearAirfoil
 from rotor_engine.rotor import Rotor, linear_twist, tapered_chord
 
 radius = st.floats(0.3, 20.0)

@@ -6,7 +6,7 @@ import math
 
 from .. import convert
 from ..errors import ProblemError
-from ..routing import topic_router
+from ..http.routing import topic_router
 from ..schemas.airfoils import AirfoilParseRequest, AirfoilParseResponse, AirfoilTableData, GridSummary
 
 router = topic_router("airfoils", "/v1/airfoils")

@@ -7,16 +7,17 @@ import math
 import numpy as np
 from fastapi import Query, Request
 
-from rotor_engine import bemt, bemt_descent, blade_element, climb, descent, momentum
+from rotor_engine.axial import bemt, bemt_descent, blade_element, climb
 from rotor_engine.errors import RotorEngineError
+from rotor_engine.inflow import induced_velocity, momentum
 from rotor_engine.rotor import Rotor
 
 from .. import convert
 from ..config import settings_of
 from ..errors import ProblemError
 from ..execution import compute
+from ..http.routing import topic_router
 from ..rotor_cache import rotors_of
-from ..routing import topic_router
 from ..schemas.axial import (
     BemtDistribution,
     BemtRequest,
@@ -97,7 +98,7 @@ async def axial_momentum(body: MomentumRequest, request: Request, units: UnitSys
     result = await compute(
         settings,
         points,
-        descent.axial_flight,
+        induced_velocity.axial_flight,
         body.thrust,
         body.radius,
         air.density,
@@ -112,7 +113,7 @@ async def axial_momentum(body: MomentumRequest, request: Request, units: UnitSys
         optional = convert.fields(
             performance, sweep, {"ct": ("thrust_coefficient", 1.0), "inflow_ratio": ("inflow_ratio", 1.0)}
         )
-    model = descent.get_induced_velocity_model(body.induced_velocity_model)
+    model = induced_velocity.get_induced_velocity_model(body.induced_velocity_model)
     return convert.finish(
         MomentumResponse(
             **convert.fields(performance, sweep, _MOMENTUM_FIELDS),

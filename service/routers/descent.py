@@ -5,14 +5,15 @@ from __future__ import annotations
 import numpy as np
 from fastapi import Query, Request
 
-from rotor_engine import autorotation, bemt_descent, descent
+from rotor_engine.axial import autorotation, bemt_autorotation, descent
+from rotor_engine.inflow import induced_velocity, momentum
 from rotor_engine.rotor import Rotor
 
 from .. import convert
 from ..config import settings_of
 from ..execution import compute
+from ..http.routing import topic_router
 from ..rotor_cache import rotors_of
-from ..routing import topic_router
 from ..schemas.descent import (
     AutorotationDistribution,
     AutorotationRequest,
@@ -33,7 +34,7 @@ ENVELOPE_DEFAULT = (-4.0, 3.0, 201)  # x = V_c/v_h from, to, points
 
 
 def _model_note(name: str) -> str:
-    model = descent.get_induced_velocity_model(name)
+    model = induced_velocity.get_induced_velocity_model(name)
     return f"momentum where it holds; {model.name} in the empirical region: {model.description}"
 
 
@@ -43,11 +44,11 @@ def _model_note(name: str) -> str:
     summary="The universal induced-velocity curve v/v_h against V_c/v_h",
 )
 async def induced_velocity_curve(
-    model: descent.InducedVelocityModelName = Query("johnson_quartic", description="Induced-velocity model."),
+    model: induced_velocity.InducedVelocityModelName = Query("johnson_quartic", description="Induced-velocity model."),
     points: int = Query(701, ge=2, le=10_000, description="Number of points from x = -4 to 3 [-]."),
 ) -> InducedVelocityCurveResponse:
     """v/v_h over climb, hover, vortex ring, turbulent wake and windmill brake (notes §2.5.3, Fig. 2.18)."""
-    curve = descent.universal_curve(model, points)
+    curve = induced_velocity.universal_curve(model, points)
     return InducedVelocityCurveResponse(
         model=model,
         climb_ratio=curve.climb_ratio.tolist(),
@@ -55,7 +56,7 @@ async def induced_velocity_curve(
         net_inflow_ratio=curve.net_inflow_ratio.tolist(),
         flight_state=curve.flight_state.tolist(),
         momentum_valid=curve.momentum_valid.tolist(),
-        ideal_autorotation_ratio=descent.ideal_autorotation_ratio(model),
+        ideal_autorotation_ratio=induced_velocity.ideal_autorotation_ratio(model),
         models={"induced_velocity": _model_note(model)},
         warnings=[],
     )
@@ -195,7 +196,7 @@ _AUTOROTATION_STATIONS = {
 def _autorotate(body: AutorotationRequest, rotor: Rotor, air_density: float):
     collective = convert.radians(body.collective)
     if body.method == "bemt":
-        return bemt_descent.bemt_autorotation(
+        return bemt_autorotation.bemt_autorotation(
             rotor,
             air_density,
             body.weight,
@@ -234,7 +235,7 @@ async def vertical_envelope(body: EnvelopeRequest, request: Request, units: Unit
     rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
     climb_rates = body.climb_rate
     if climb_rates is None:
-        v_h = float(descent.hover_induced_velocity(body.weight, rotor.disk_area, air.density))
+        v_h = float(momentum.hover_induced_velocity(body.weight, rotor.disk_area, air.density))
         start, stop, count = ENVELOPE_DEFAULT
         climb_rates = np.linspace(start * v_h, stop * v_h, count)
     result = await compute(

@@ -7,11 +7,11 @@ import math
 import numpy as np
 from fastapi import Query
 
-from rotor_engine import optimum_rotor
+from rotor_engine.axial import optimum_rotor
 
 from .. import convert
 from ..errors import ProblemError
-from ..routing import topic_router
+from ..http.routing import topic_router
 from ..schemas.common import SpanTable
 from ..schemas.design import DesignedRotor, OptimumHoverRotorRequest, OptimumHoverRotorResponse
 from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem

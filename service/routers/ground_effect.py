@@ -6,11 +6,11 @@ import math
 
 from fastapi import Query, Request
 
-from rotor_engine import ground_effect, momentum
+from rotor_engine.inflow import ground_effect, momentum
 
 from .. import convert
 from ..config import settings_of
-from ..routing import topic_router
+from ..http.routing import topic_router
 from ..schemas.ground_effect import GroundEffectRequest, GroundEffectResponse
 from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
 

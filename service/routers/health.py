@@ -6,7 +6,7 @@ from fastapi import Request, Response
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 from pydantic import BaseModel, Field
 
-from ..routing import topic_router
+from ..http.routing import topic_router
 
 router = topic_router("operations", problems=False)
 

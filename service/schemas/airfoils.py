@@ -9,7 +9,7 @@ from typing import Annotated, Any, Literal
 from pydantic import Discriminator, Field, Tag, model_validator
 from pydantic_core import PydanticCustomError
 
-from rotor_engine.airfoil import NOTES_DRAG_COEFFICIENTS, NOTES_LIFT_CURVE_SLOPE
+from rotor_engine.airfoils.models import NOTES_DRAG_COEFFICIENTS, NOTES_LIFT_CURVE_SLOPE
 
 from .base import ApiModel, ResponseModel, quantity
 

@@ -7,7 +7,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 from pydantic_core import PydanticCustomError
 
-from rotor_engine.descent import InducedVelocityModelName
+from rotor_engine.inflow.induced_velocity import InducedVelocityModelName
 
 from .airfoils import NamedAirfoils
 from .axial import INDUCED_VELOCITY_MODEL, FloatOrList, NullableFloats

@@ -7,7 +7,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 from pydantic_core import PydanticCustomError
 
-from rotor_engine.ground_effect import GROUND_EFFECT_MODELS
+from rotor_engine.inflow.ground_effect import GROUND_EFFECT_MODELS
 
 from .axial import FloatOrList
 from .common import AnalysisResponse, ApiModel, AtmosphereSpec, Radius, quantity, sweep

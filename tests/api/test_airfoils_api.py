@@ -12,12 +12,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from rotor_engine.airfoil import AirfoilTable, TableAirfoil
-from rotor_engine.c81 import write_c81
+from rotor_engine.airfoils.c81 import write_c81
+from rotor_engine.airfoils.models import AirfoilTable, TableAirfoil
 from tests.api.conftest import assert_problem
 
 pytestmark = pytest.mark.anyio
-FIXTURES = Path(__file__).resolve().parents[1] / "engine" / "fixtures"
+FIXTURES = Path(__file__).resolve().parents[1] / "engine" / "airfoils" / "fixtures"
 A, DRAG = 5.73, (0.0081, -0.0216, 0.4)
 ROTOR = {
     "radius": 8.0,

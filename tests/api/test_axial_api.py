@@ -147,7 +147,7 @@ def test_metrics_expose_what_prometheus_clients_own_metrics_would():
     import prometheus_client
     from prometheus_client import CollectorRegistry, Counter, Histogram
 
-    from service.middleware import Metrics
+    from service.http.middleware import Metrics
 
     observed = [("POST", "/v1/a", "200", s) for s in (0.0003, 0.0005, 0.0007, 0.3, 2.5, 20.0)]
     observed += [("POST", "/v1/a", "422", 0.002), ("GET", "/livez", "200", 0.0001)]

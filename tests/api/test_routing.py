@@ -1,4 +1,4 @@
-"""The lean request path (service/routing.py) and the rotor cache (service/rotor_cache.py) against the plain one.
+"""The lean request path (service/http/routing.py) and the rotor cache (service/rotor_cache.py) against the plain one.
 
 The reference is the same app with every route rebuilt as FastAPI's own ``APIRoute`` (json.loads, dependency
 solving, response re-validation and encoding) and the rotor cache off. For every example request of the
@@ -14,9 +14,9 @@ from starlette.routing import Match
 
 from service.config import Settings
 from service.examples import EXAMPLES, ROTOR
+from service.http.routing import ModelRoute, _plan
 from service.main import create_app
 from service.rotor_cache import RotorCache
-from service.routing import ModelRoute, _plan
 from service.schemas.axial import BladeElementRequest
 from tests.api.conftest import assert_problem
 
@@ -201,7 +201,7 @@ def test_cache_evicts_the_least_recently_used_by_count_and_by_size():
 def test_the_budget_counts_the_tables_a_rotor_holds():
     import numpy as np
 
-    from rotor_engine.airfoil import LinearAirfoil
+    from rotor_engine.airfoils.models import LinearAirfoil
     from rotor_engine.rotor import Rotor, Tabulated, linear_twist
     from service.rotor_cache import footprint
 
@@ -246,7 +246,7 @@ async def test_signatures_the_lean_handler_cannot_serve_fall_back_to_fastapis():
     route dependency both take FastAPI's own handler, which answers them as FastAPI does."""
     from fastapi import Depends, FastAPI, Query
 
-    from service.routing import topic_router
+    from service.http.routing import topic_router
 
     router = topic_router("x", "/x")
 

@@ -1,0 +1,886 @@
+"""Blade element momentum theory (BEMT) in axial flight, hover and climb: §2.4–2.5 of the notes.
+
+Each annulus of the disk balances blade-element thrust against momentum thrust, Eq. (2.5.37):
+
+    (σ(x)/2) C_l(θ(x) − λ/x) x² = 4 F λ (λ − λ_c) x
+
+with λ = (V_c + v(x))/(ΩR), λ_c = V_c/(ΩR), small angles (φ = λ/x) and Prandtl's tip-loss factor F
+(§2.4; F = 1 in the notes' own derivation). For a linear lift curve C_l = aα the balance is a quadratic
+in λ whose root is Eq. (2.5.38); F depends on λ, so the solver iterates. For any other section (a table,
+a stall model) the residual of the balance is solved per station by a vectorised bracketing root
+finder. The solver is chosen from the airfoil's type; a new airfoil needs only ``lift_coefficient``,
+``drag_coefficient``, ``lift_curve_slope`` (for the starting guess) and ``stall_angle``.
+
+Quadrature: the span [x0, 1] is cut into cells, uniform or clustered toward the tip; the stations are
+the cell midpoints and every spanwise integral is the midpoint rule ∫g dx ≈ Σ g(x_i) Δx_i (second order;
+the cosine cells make the tip-loss roll-off, which behaves like √(1 − x), smooth in the cell index).
+
+Validity: normal working state, V_c ≥ 0, C_T > 0 with flow down through the disk; attached flow for
+the linear airfoil (stations above the stall angle are flagged); small inflow angles. A station with a
+negative pitch angle carries negative lift: there the balance is continued with the signed momentum
+thrust 4F|λ|(λ − λ_c)x (upflow through the annulus, λ ≤ 0), which keeps the answer finite but lies
+outside momentum theory; the result says so in ``warnings``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from rotor_engine.airfoils.models import (
+    LinearAirfoil,
+    section_drag_coefficient,
+    section_lift_coefficient,
+    section_out_of_range,
+)
+from rotor_engine.errors import (
+    ConvergenceError,
+    NoSolutionError,
+    OutsideValidityError,
+    RotorEngineError,
+    offending_indices,
+    require,
+)
+from rotor_engine.inflow.momentum import dimensional_totals, momentum_inflow_ratio
+from rotor_engine.rotor import Rotor
+
+#: Floor on |λ| in the tip-loss exponent and on denominators, so nothing divides by zero [-].
+_TINY = 1e-12
+#: Default upper limit of the collective searched by :func:`bemt_trim` [rad] (30°).
+MAX_COLLECTIVE = float(np.radians(30.0))
+#: First step of :func:`bemt_trim` from its uniform-inflow starting collective [rad] (2°).
+TRIM_PROBE = float(np.radians(2.0))
+#: Smallest number of spanwise stations accepted [-].
+MIN_STATIONS = 4
+
+
+class _Work:
+    """Scratch arrays of one shape, reused across the iterations of one call (internal).
+
+    A large sweep spends most of its time allocating and first-touching fresh temporaries, not computing;
+    writing into these with ``out=`` keeps the 1,000 × 50 sweep at a few milliseconds.
+    """
+
+    def __init__(self, shape):
+        self.shape = shape
+        self._arrays = {}
+
+    def __call__(self, name):
+        array = self._arrays.get(name)
+        if array is None:
+            array = self._arrays[name] = np.empty(self.shape)
+        return array
+
+
+def _prandtl(k, lam, work: _Work, tag: str):
+    """Prandtl's factor F = (2/π) arccos(e^{−f}), f = k/|λ|, and dF/dλ, §2.4 (arrays owned by ``work``).
+
+    ``k`` is (b/2)(1 − x) for the tip, (b/2)(x − x0) for the root, so that f = k/(x|φ|) with φ = λ/x.
+    F → 1 as λ → 0 (f → ∞) and F → 0 at the tip (k → 0); |λ| is floored at 1e-12, so neither limit
+    divides by zero.
+    """
+    abs_lam = np.abs(lam, out=work(tag + "|lam|"))
+    np.maximum(abs_lam, _TINY, out=abs_lam)
+    f = np.divide(k, abs_lam, out=work(tag + "f"))
+    e = np.negative(f, out=work(tag + "e"))
+    np.exp(e, out=e)
+    factor = np.arccos(e, out=work(tag + "F"))
+    factor *= 2.0 / np.pi  # §2.4, Prandtl
+    # dF/dλ = −(2/π) e^{-f} f / (λ √(1 − e^{-2f})), from df/dλ = −f/λ (it only steers Newton's step)
+    root = np.multiply(e, e, out=work(tag + "root"))
+    np.subtract(1.0, root, out=root)
+    np.maximum(root, _TINY, out=root)
+    np.sqrt(root, out=root)
+    root *= np.copysign(abs_lam, lam, out=abs_lam)
+    slope = np.multiply(e, f, out=work(tag + "dF"))
+    slope /= root
+    slope *= -2.0 / np.pi
+    return factor, slope
+
+
+#: Tip-loss models: name → (exponent coefficient k(x, b) with f = k/(x|φ|), or None for F = 1; description).
+TIP_LOSS_MODELS: dict[str, tuple[Callable | None, str]] = {
+    "prandtl": (
+        lambda x, blade_count: 0.5 * blade_count * (1.0 - x),
+        "Prandtl tip loss F = (2/π)arccos(exp(−f)), f = (b/2)(1 − x)/(x|φ|), notes §2.4",
+    ),
+    "none": (None, "no tip loss, F = 1 (the notes' BEMT, Eq. 2.5.38)"),
+}
+
+#: Station spacings: name → (map of the cell index t ∈ [0, 1] to the span fraction, description).
+STATION_SPACINGS: dict[str, tuple[Callable[[np.ndarray], np.ndarray], str]] = {
+    "uniform": (lambda t: t, "equal cells from x0 to 1, stations at the cell midpoints"),
+    "cosine": (
+        lambda t: np.sin(0.5 * np.pi * t),
+        "half-cosine cells x = x0 + (1 − x0) sin(πt/2), clustered toward the tip, stations at the midpoints",
+    ),
+}
+
+
+@dataclass(frozen=True)
+class SpanwiseLoads:
+    """Spanwise distributions common to every BEMT analysis, each an array of shape (points N, stations n).
+
+    Attributes
+    ----------
+    x : ndarray
+        Station radius x = r/R, the midpoint of its cell [-].
+    weight : ndarray
+        Cell width Δx, the quadrature weight: ∫g dx ≈ Σ g weight [-].
+    pitch : ndarray
+        Blade pitch θ(x) [rad].
+    local_solidity : ndarray
+        σ(x) = b c(x)/(πR) [-].
+    inflow_ratio : ndarray
+        λ(x) = (V_c + v(x))/(ΩR) [-], positive down through the disk.
+    inflow_angle : ndarray
+        φ = λ/x [rad] (negative in upflow).
+    angle_of_attack : ndarray
+        α = θ − φ [rad].
+    lift_coefficient, drag_coefficient : ndarray
+        Section C_l and C_d at α [-].
+    tip_loss_factor : ndarray
+        F, the product of the tip and (optional) root factors [-]; 1 without losses.
+    dct_dx : ndarray
+        dC_T/dx = (σ/2) C_l x² [-], Eq. (2.5.35) nondimensional.
+    dcq_dx : ndarray
+        dC_Q/dx = (σ/2)(φ C_l + C_d) x³ [-] (induced + profile; dC_P/dx is the same).
+    stalled : ndarray of bool
+        α above the airfoil's stall angle (all False when the airfoil gives none).
+    """
+
+    x: np.ndarray
+    weight: np.ndarray
+    pitch: np.ndarray
+    local_solidity: np.ndarray
+    inflow_ratio: np.ndarray
+    inflow_angle: np.ndarray
+    angle_of_attack: np.ndarray
+    lift_coefficient: np.ndarray
+    drag_coefficient: np.ndarray
+    tip_loss_factor: np.ndarray
+    dct_dx: np.ndarray
+    dcq_dx: np.ndarray
+    stalled: np.ndarray
+
+
+@dataclass(frozen=True)
+class BemtStations(SpanwiseLoads):
+    """:class:`SpanwiseLoads` of BEMT in hover and climb, plus the section Mach number.
+
+    Attributes
+    ----------
+    mach_number : ndarray or None
+        Section Mach number ΩR√(x² + λ²)/a [-] passed to the airfoil; None without a speed of sound.
+    """
+
+    mach_number: np.ndarray | None
+
+
+@dataclass(frozen=True)
+class BemtResult:
+    """BEMT results per operating point: 1-D arrays of length N unless stated.
+
+    Coefficients [-] use the disk area and tip speed (US convention); C_P = C_Q, Eq. (2.2.20).
+
+    Attributes
+    ----------
+    collective : ndarray
+        Pitch at 0.75R, θ_0.75 [rad].
+    climb_inflow_ratio : ndarray
+        λ_c = V_c/(ΩR) [-].
+    thrust_coefficient, torque_coefficient, power_coefficient : ndarray
+        C_T = ∫dC_T, C_Q = ∫dC_Q, C_P = C_Q [-].
+    induced_power_coefficient : ndarray
+        C_Pi = ∫(λ − λ_c) dC_T [-].
+    climb_power_coefficient : ndarray
+        C_Pc = ∫λ_c dC_T = λ_c C_T [-].
+    profile_power_coefficient : ndarray
+        C_P0 = ∫(σ/2) C_d x³ dx [-]; C_P = C_Pi + C_Pc + C_P0.
+    ideal_power_coefficient : ndarray
+        Momentum-theory power of the same thrust, C_T λ_mom with λ_mom = λ_c/2 + √(λ_c²/4 + C_T/2)
+        (Eq. 2.3.33); C_T^{3/2}/√2 in hover, Eq. (2.2.21) [-].
+    figure_of_merit : ndarray
+        Ideal power over actual power, C_T λ_mom / C_P; Eq. (2.2.26) in hover [-].
+    induced_power_factor : ndarray
+        κ = C_Pi / (C_T (λ_mom − λ_c)), the induced power over the ideal induced power [-].
+    inflow_ratio : ndarray
+        Disk-mean (area-weighted) inflow ratio 2∫λ x dx / (1 − x0²) over [x0, 1] [-].
+    ct_over_sigma : ndarray
+        Blade loading C_T/σ with the thrust-weighted solidity [-].
+    thrust [N], torque [N m], power, induced_power, climb_power, profile_power [W] : ndarray
+        Dimensional totals.
+    converged : ndarray of bool
+        The inflow iteration met ``tolerance`` at that point.
+    iterations : int
+        Iterations used (the largest over the points).
+    residual : ndarray
+        Largest |blade − momentum| annulus residual over the stations, in dC_T/dx units [-].
+    stations : BemtStations
+        Spanwise distributions, shape (N, n).
+    solidity : float
+        Thrust-weighted solidity σ [-].
+    solver : str
+        "closed_form" (linear airfoil, Eq. 2.5.38 with the F iteration) or "root_finder".
+    tip_loss : str
+        Tip-loss model used (a key of :data:`TIP_LOSS_MODELS`), with " + root" when the root loss is on.
+    warnings : tuple of str
+        Where the answer leaves the model's validity (stall, upflow stations, unconverged points).
+    """
+
+    collective: np.ndarray
+    climb_inflow_ratio: np.ndarray
+    thrust_coefficient: np.ndarray
+    torque_coefficient: np.ndarray
+    power_coefficient: np.ndarray
+    induced_power_coefficient: np.ndarray
+    climb_power_coefficient: np.ndarray
+    profile_power_coefficient: np.ndarray
+    ideal_power_coefficient: np.ndarray
+    figure_of_merit: np.ndarray
+    induced_power_factor: np.ndarray
+    inflow_ratio: np.ndarray
+    ct_over_sigma: np.ndarray
+    thrust: np.ndarray
+    torque: np.ndarray
+    power: np.ndarray
+    induced_power: np.ndarray
+    climb_power: np.ndarray
+    profile_power: np.ndarray
+    converged: np.ndarray
+    iterations: int
+    residual: np.ndarray
+    stations: BemtStations
+    solidity: float
+    solver: str
+    tip_loss: str
+    warnings: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class _Setup:
+    """Everything about a call that does not depend on the collective (internal)."""
+
+    rotor: Rotor
+    x: np.ndarray  # (n,)
+    weight: np.ndarray  # (n,)
+    sigma: np.ndarray  # (n,)
+    k_tip: np.ndarray | None  # (n,) (b/2)(1 − x), None without tip loss
+    k_root: np.ndarray | None  # (n,) (b/2)(x − x0), None without root loss
+    tip_speed: float
+    speed_of_sound: float | None
+    tolerance: float
+    max_iterations: int
+    closed_form: bool
+    tip_loss_name: str
+    solidity: float
+
+
+def _uses_linear_lift(airfoil) -> bool:
+    """True when the airfoil's lift is the linear C_l = aα of :class:`LinearAirfoil` (closed form applies)."""
+    return (isinstance(airfoil, LinearAirfoil) and airfoil.is_plain_linear
+            and type(airfoil).lift_coefficient is LinearAirfoil.lift_coefficient)
+
+
+def _setup(rotor, omega, air_density, stations, spacing, tip_loss, root_loss, tolerance, max_iterations,
+           speed_of_sound) -> _Setup:
+    if not (np.isfinite(omega) and omega > 0):
+        raise OutsideValidityError("rotor speed must be positive and finite", parameter="omega")
+    if not (np.isfinite(air_density) and air_density > 0):
+        raise OutsideValidityError("air density must be positive and finite", parameter="air_density")
+    if not isinstance(stations, (int, np.integer)) or isinstance(stations, bool) or stations < MIN_STATIONS:
+        raise OutsideValidityError(f"stations must be an integer >= {MIN_STATIONS}", parameter="stations")
+    if spacing not in STATION_SPACINGS:
+        raise RotorEngineError(f"unknown station spacing {spacing!r}; use one of {sorted(STATION_SPACINGS)}",
+                               parameter="spacing")
+    if tip_loss not in TIP_LOSS_MODELS:
+        raise RotorEngineError(f"unknown tip-loss model {tip_loss!r}; use one of {sorted(TIP_LOSS_MODELS)}",
+                               parameter="tip_loss")
+    if not (np.isfinite(tolerance) and tolerance > 0):
+        raise OutsideValidityError("tolerance must be positive", parameter="tolerance")
+    if not isinstance(max_iterations, (int, np.integer)) or isinstance(max_iterations, bool) or max_iterations < 1:
+        raise OutsideValidityError("max_iterations must be a positive integer", parameter="max_iterations")
+    if speed_of_sound is not None and not (np.isfinite(speed_of_sound) and speed_of_sound > 0):
+        raise OutsideValidityError("speed of sound must be positive", parameter="speed_of_sound")
+    n = int(stations)
+    x0 = rotor.root_cutout
+    edges = x0 + (1.0 - x0) * STATION_SPACINGS[spacing][0](np.linspace(0.0, 1.0, n + 1))
+    x = 0.5 * (edges[1:] + edges[:-1])
+    half_b = 0.5 * rotor.blade_count
+    tip_model = TIP_LOSS_MODELS[tip_loss][0]
+    sigma = np.broadcast_to(np.asarray(rotor.local_solidity(x), dtype=float), x.shape)
+    twist_offset = np.broadcast_to(np.asarray(rotor.pitch(0.0, x), dtype=float), x.shape)
+    if not (np.all(np.isfinite(sigma)) and np.all(sigma > 0)):
+        raise OutsideValidityError("the chord must be positive and finite at every station", parameter="chord")
+    if not np.all(np.isfinite(twist_offset)):
+        raise OutsideValidityError("the twist must be finite at every station", parameter="twist")
+    return _Setup(
+        rotor=rotor,
+        x=x,
+        weight=np.diff(edges),
+        sigma=sigma,
+        k_tip=None if tip_model is None else tip_model(x, rotor.blade_count),
+        k_root=half_b * (x - x0) if root_loss else None,
+        tip_speed=float(omega * rotor.radius),
+        speed_of_sound=None if speed_of_sound is None else float(speed_of_sound),
+        tolerance=float(tolerance),
+        max_iterations=int(max_iterations),
+        closed_form=_uses_linear_lift(rotor.airfoil),
+        tip_loss_name=tip_loss + (" + root" if root_loss else ""),
+        solidity=rotor.solidity,  # thrust-weighted σ = 3∫σ(x)x² dx
+    )
+
+
+@dataclass(frozen=True)
+class _Grid:
+    """Per-solve arrays, all of the full shape (N, n) and contiguous (internal)."""
+
+    x: np.ndarray
+    sigma: np.ndarray
+    theta: np.ndarray
+    lc: np.ndarray | None  # λ_c, None in hover
+    k_tip: np.ndarray | None  # (b/2)(1 − x), None without tip loss
+    k_root: np.ndarray | None  # (b/2)(x − x0), None without root loss
+
+
+def _grid(s: _Setup, collective, lam_c) -> _Grid:
+    shape = (collective.shape[0], s.x.shape[0])
+
+    def full(a):
+        return None if a is None else np.ascontiguousarray(np.broadcast_to(a, shape), dtype=float)
+
+    theta = full(s.rotor.pitch(collective[:, None], s.x))  # θ(x) = θ_0.75 + twist(x) − twist(0.75)
+    return _Grid(x=full(s.x), sigma=full(s.sigma), theta=theta,
+                 lc=full(lam_c[:, None]) if lam_c.any() else None, k_tip=full(s.k_tip), k_root=full(s.k_root))
+
+
+def _loss_factor(g: _Grid, lam, work: _Work | None = None):
+    """Combined tip and root loss F(λ) and dF/dλ, §2.4 (F = 1 without either)."""
+    work = _Work(lam.shape) if work is None else work
+    if g.k_tip is None and g.k_root is None:
+        return np.ones_like(lam), np.zeros_like(lam)
+    if g.k_root is None:
+        return _prandtl(g.k_tip, lam, work, "tip")
+    root, d_root = _prandtl(g.k_root, lam, work, "root")
+    if g.k_tip is None:
+        return root, d_root
+    tip, d_tip = _prandtl(g.k_tip, lam, work, "tip")
+    d_tip *= root
+    d_root *= tip
+    d_tip += d_root
+    tip *= root
+    return tip, d_tip
+
+
+@dataclass(frozen=True)
+class _Linear:
+    """Static parts of the linear-lift balance for one solve (internal)."""
+
+    sa: np.ndarray  # σa
+    sa16: np.ndarray  # σa/16
+    b: np.ndarray  # σa max(θx, 0)/8
+    thx: np.ndarray  # θx
+    lc: np.ndarray | None  # λ_c, None in hover
+    down: tuple | None  # indices of stations with θx < 0, None if there are none
+
+
+def _closed_form_inflow(F, k: _Linear, work: _Work):
+    """λ of the linear-lift annulus balance at fixed F, and ∂λ/∂F, Eq. (2.5.38) (arrays owned by ``work``).
+
+    Written multiplied through by F so that F → 0 at the tip stays finite (λ → θx there): with
+    C = σa/16 − Fλ_c/2, B = σaθx/8 and S = √(C² + FB), λ = (S − C)/F = B/(S + C), the form without
+    cancellation chosen by the sign of C. A station with θx < 0 takes the root λ ≤ 0 of the signed balance
+    4F|λ|(λ − λ_c) = (σa/2)(θx − λ): λ = σaθx/(C' + √(C'² − 8Fσaθx)), C' = σa/2 + 4Fλ_c.
+    The root lies between θx and λ_c (θx ≥ 0) or between θx and 0 (θx < 0), whatever F.
+    ∂λ/∂F = −4|λ|(λ − λ_c)/(σa/2 + 4F d(|λ|(λ − λ_c))/dλ), which is −λ(λ − λ_c)/(2S) for λ ≥ 0.
+    """
+    if k.lc is None:
+        c = k.sa16
+    else:
+        c = np.multiply(F, k.lc, out=work("c"))
+        c *= -0.5
+        c += k.sa16
+    s = np.multiply(F, k.b, out=work("s"))
+    tmp = np.multiply(c, c, out=work("tmp"))
+    s += tmp
+    np.sqrt(s, out=s)
+    lam = np.add(s, c, out=work("lam"))
+    if k.lc is None or (c > 0.0).all():
+        np.divide(k.b, lam, out=lam)  # Eq. (2.5.38), cancellation-free form
+    else:
+        pos = c > 0.0
+        lam[pos] = k.b[pos] / lam[pos]  # Eq. (2.5.38)
+        neg = ~pos  # F > σa/(8λ_c) > 0 here
+        lam[neg] = (s[neg] - c[neg]) / F[neg]  # Eq. (2.5.38)
+    dlam = np.multiply(lam, lam, out=work("dlam")) if k.lc is None else np.subtract(lam, k.lc, out=work("dlam"))
+    if k.lc is not None:
+        dlam *= lam
+    np.maximum(s, _TINY, out=tmp)
+    dlam /= tmp
+    dlam *= -0.5
+    if k.down is not None:
+        i = k.down
+        f_dn, sa_dn, neg = F[i], k.sa[i], k.thx[i]
+        lc_dn = 0.0 if k.lc is None else k.lc[i]
+        c_dn = 0.5 * sa_dn + 4.0 * f_dn * lc_dn
+        s_dn = np.sqrt(c_dn * c_dn - 8.0 * f_dn * sa_dn * neg)
+        lam_dn = sa_dn * neg / (c_dn + s_dn)
+        lam[i] = lam_dn
+        dlam[i] = 4.0 * lam_dn * (lam_dn - lc_dn) / s_dn
+    return lam, dlam
+
+
+def _solve_closed_form(s: _Setup, g: _Grid):
+    """Linear airfoil: Eq. (2.5.38) with F iterated to a fixed point, Newton-accelerated.
+
+    The fixed point λ = G(F(λ)) is the root of λ − G(F(λ)), found by Newton's method safeguarded by
+    bisection (rtsafe): the root lies between θx and λ_c (or θx and 0 where θx < 0) whatever F, and every
+    evaluation narrows that bracket; a Newton step that leaves it is replaced by the bracket's midpoint.
+    Returns λ, converged per point, iterations.
+    """
+    work = _Work(g.theta.shape)
+    sa = g.sigma * s.rotor.airfoil.lift_curve_slope
+    thx = g.theta * g.x
+    down = np.nonzero(thx < 0.0)
+    k = _Linear(sa=sa, sa16=sa / 16.0, b=0.125 * sa * np.maximum(thx, 0.0), thx=thx, lc=g.lc,
+                down=down if down[0].size else None)
+    lam = _closed_form_inflow(np.ones_like(thx), k, work)[0].copy()  # F = 1: the notes' Eq. (2.5.38)
+    n_points = thx.shape[0]
+    if g.k_tip is None and g.k_root is None:
+        return lam, np.ones(n_points, dtype=bool), 1
+    ref = 0.0 if g.lc is None else g.lc.copy()
+    if k.down is not None and g.lc is not None:
+        ref[k.down] = 0.0
+    lo, hi = np.minimum(thx, ref), np.maximum(thx, ref)
+    spare = np.empty_like(lam)
+    older = hi - lo  # |step| two iterations back (rtsafe's dxold), the bracket width to start
+    old = older.copy()
+    done = np.zeros(n_points, dtype=bool)
+    iterations = 0
+    for iterations in range(1, s.max_iterations + 1):
+        F, dF = _loss_factor(g, lam, work)
+        fixed, slope = _closed_form_inflow(F, k, work)
+        gap = np.subtract(lam, fixed, out=work("gap"))  # λ − G(F(λ)): < 0 below the root, > 0 above
+        below = gap < 0.0
+        np.copyto(lo, lam, where=below)
+        np.copyto(hi, lam, where=~below)
+        slope *= dF
+        np.subtract(1.0, slope, out=slope)  # d/dλ [λ − G(F(λ))]
+        np.maximum(slope, 0.1, out=slope)
+        gap /= slope  # Newton step ...
+        new = np.subtract(lam, gap, out=spare)
+        np.abs(gap, out=gap)
+        older *= 0.5
+        bisect = (new < lo) | (new > hi) | (gap > older)
+        if bisect.any():  # ... or bisection where it leaves the bracket or does not halve in two steps
+            mid = np.add(lo, hi, out=work("mid"))
+            mid *= 0.5
+            np.copyto(new, mid, where=bisect)
+        step = np.subtract(new, lam, out=older)
+        np.abs(step, out=step)
+        old, older = step, old
+        if done.any():
+            np.copyto(new, lam, where=done[:, None])
+        lam, spare = new, lam
+        done |= step.max(axis=1) <= s.tolerance
+        if done.all():
+            break
+    return lam, done, iterations
+
+
+def _mach(s: _Setup, g: _Grid, lam):
+    if s.speed_of_sound is None:
+        return None
+    return s.tip_speed * np.sqrt(g.x * g.x + lam * lam) / s.speed_of_sound
+
+
+def _balance(s: _Setup, g: _Grid, lam):
+    """Annulus residual (σ/2)C_l(θ − λ/x)x² − 4F|λ|(λ − λ_c)x, Eq. (2.5.37) nondimensional."""
+    F, _ = _loss_factor(g, lam)
+    cl = section_lift_coefficient(s.rotor.airfoil, g.theta - lam / g.x, _mach(s, g, lam), g.x)
+    momentum = np.abs(lam) * (lam if g.lc is None else lam - g.lc)
+    return g.x * (0.5 * g.sigma * cl * g.x - 4.0 * F * momentum)  # Eq. (2.5.37)
+
+
+def _solve_root_finder(s: _Setup, g: _Grid):
+    """General airfoil: the annulus residual with F(λ) inside, solved per station by Illinois regula falsi.
+
+    Start from the linear closed form (with the airfoil's lift-curve slope), expand a bracket around it
+    until the residual changes sign (it falls with λ), then iterate the Illinois method until every
+    station's bracket is narrower than ``tolerance``. Returns λ, converged per point, iterations.
+    """
+    guess, _, _ = _solve_closed_form(s, g)
+    width = 0.1 * np.abs(guess) + 1e-3
+    a, b = guess - width, guess + width
+    fa, fb = _balance(s, g, a), _balance(s, g, b)
+    iterations = 0
+    while iterations < s.max_iterations:
+        low, high = fa < 0.0, fb > 0.0  # root below a, or above b
+        if not (low.any() or high.any()):
+            break
+        iterations += 1
+        width = 2.0 * width
+        a_new = np.where(low, a - width, np.where(high, b, a))
+        b_new = np.where(low, a, np.where(high, b + width, b))
+        fa_new = np.where(low, _balance(s, g, a_new), np.where(high, fb, fa))
+        fb_new = np.where(low, fa, np.where(high, _balance(s, g, b_new), fb))
+        a, b, fa, fb = a_new, b_new, fa_new, fb_new
+    bracketed = np.all((fa >= 0.0) & (fb <= 0.0), axis=1)
+
+    def settled():
+        return np.all((np.abs(b - a) <= s.tolerance) | (fb == 0.0), axis=1)
+
+    done = ~bracketed | settled()
+    while iterations < s.max_iterations and not done.all():
+        iterations += 1
+        denom = fb - fa
+        flat = denom == 0.0
+        c = np.where(flat, 0.5 * (a + b), b - fb * (b - a) / np.where(flat, -1.0, denom))
+        c = np.clip(c, np.minimum(a, b), np.maximum(a, b))
+        fc = _balance(s, g, c)
+        crossed = fc * fb < 0.0
+        frozen = done[:, None]
+        a = np.where(frozen | ~crossed, a, b)
+        fa = np.where(frozen, fa, np.where(crossed, fb, 0.5 * fa))  # Illinois: halve the retained end
+        b = np.where(frozen, b, c)
+        fb = np.where(frozen, fb, fc)
+        done |= settled()
+    return b, bracketed & settled(), iterations
+
+
+def _solve(s: _Setup, collective, lam_c):
+    """Inflow and totals for 1-D ``collective`` and ``lam_c`` (internal; no validity checks)."""
+    g = _grid(s, collective, lam_c)
+    solve = _solve_closed_form if s.closed_form else _solve_root_finder
+    lam, converged, iterations = solve(s, g)
+    airfoil = s.rotor.airfoil
+    x, w, sigma = g.x, s.weight, g.sigma
+    F, _ = _loss_factor(g, lam)
+    phi = lam / x  # small-angle inflow angle, §2.5
+    alpha = g.theta - phi
+    mach = _mach(s, g, lam)
+    cl = np.asarray(section_lift_coefficient(airfoil, alpha, mach, x), dtype=float)
+    cd = np.asarray(section_drag_coefficient(airfoil, alpha, mach, x), dtype=float)
+    outside = np.asarray(section_out_of_range(airfoil, alpha, mach, x), dtype=bool)
+    half_sigma_x2 = 0.5 * sigma * x * x
+    dct = half_sigma_x2 * cl  # dC_T/dx = (σ/2) C_l x², Eq. (2.5.35)
+    dcq0 = half_sigma_x2 * x * cd  # profile part of dC_Q/dx
+    dcq = dct * lam + dcq0  # dC_Q/dx = (σ/2)(φ C_l + C_d) x³ with φ x³ = λ x², §2.5
+    lam_i = lam if g.lc is None else lam - g.lc
+    residual = np.max(np.abs(dct - 4.0 * F * np.abs(lam) * lam_i * x), axis=1)  # Eq. (2.5.37)
+    stall = getattr(airfoil, "stall_angle", None)
+    stalled = alpha > stall if stall is not None else np.zeros(alpha.shape, dtype=bool)
+    return dict(
+        collective=collective, lam_c=lam_c, grid=g, lam=lam, F=F, phi=phi, alpha=alpha, mach=mach,
+        cl=cl, cd=cd, dct=dct, dcq=dcq, ct=dct @ w, cq=dcq @ w, cpi=(lam_i * dct) @ w, cp0=dcq0 @ w,
+        residual=residual, converged=converged, iterations=int(iterations), stalled=stalled, outside=outside,
+    )
+
+
+def _result(s: _Setup, raw, air_density, on_failure) -> BemtResult:
+    """Validity checks and the public result from the internal solution."""
+    converged = raw["converged"]
+    if on_failure == "raise" and not converged.all():
+        bad = offending_indices(~converged)
+        raise ConvergenceError(
+            f"BEMT inflow iteration did not reach tolerance {s.tolerance:g} at operating point(s) {bad}",
+            iterations=raw["iterations"], residual=float(np.max(raw["residual"][~converged])),
+            parameter="collective", indices=bad,
+        )
+    ct, lam_c = raw["ct"], raw["lam_c"]
+    require(ct > 0.0, OutsideValidityError,
+            "collective gives no positive thrust with inflow down through the disk (C_T <= 0): outside "
+            "the normal working state that BEMT in hover and climb covers", parameter="collective")
+    lam = raw["lam"]
+    x, w = s.x, s.weight
+    x0 = s.rotor.root_cutout
+    lam_mom = momentum_inflow_ratio(ct, lam_c)  # Eq. (2.3.33) solved for λ
+    cp_ideal = ct * lam_mom  # C_T^1.5/√2 in hover, Eq. (2.2.21)
+    ideal_induced = ct * (0.5 * ct / lam_mom)  # C_T λ_i, λ_i = C_T/(2λ) without λ − λ_c's cancellation in climb
+    kappa = np.divide(raw["cpi"], ideal_induced, out=np.full(np.broadcast(raw["cpi"], ideal_induced).shape, np.nan),
+                      where=ideal_induced > 0.0)  # undefined (NaN, refused by the service) without induced power
+    cpc = lam_c * ct
+    cq = raw["cq"]
+    sigma_mean = s.solidity
+    shape = lam.shape
+    stalled = raw["stalled"]
+    warnings = []
+    if not converged.all():
+        warnings.append(f"inflow not converged at operating point(s) {offending_indices(~converged)}; "
+                        "values are the last iterate")
+    if stalled.any():
+        warnings.append(f"stations above the stall angle at operating point(s) "
+                        f"{offending_indices(stalled.any(axis=1))}")
+    outside = np.broadcast_to(raw["outside"], shape)
+    if outside.any():
+        warnings.append(f"section coefficients held at the airfoil table's edge (angle of attack or Mach outside "
+                        f"the table) at operating point(s) {offending_indices(outside.any(axis=1))}")
+    if (lam < 0.0).any():
+        warnings.append(f"upflow through the disk (λ < 0) at negatively pitched stations at operating point(s) "
+                        f"{offending_indices((lam < 0.0).any(axis=1))}: momentum theory does not hold there")
+    stations = BemtStations(
+        x=raw["grid"].x,
+        weight=np.broadcast_to(w, shape),
+        pitch=raw["grid"].theta,
+        local_solidity=raw["grid"].sigma,
+        inflow_ratio=lam,
+        inflow_angle=raw["phi"],
+        angle_of_attack=raw["alpha"],
+        lift_coefficient=raw["cl"],
+        drag_coefficient=raw["cd"],
+        tip_loss_factor=raw["F"],
+        dct_dx=raw["dct"],
+        dcq_dx=raw["dcq"],
+        stalled=stalled,
+        mach_number=raw["mach"],
+    )
+    return BemtResult(
+        collective=raw["collective"],
+        climb_inflow_ratio=lam_c,
+        thrust_coefficient=ct,
+        torque_coefficient=cq,
+        power_coefficient=cq,  # Eq. (2.2.20)
+        induced_power_coefficient=raw["cpi"],
+        climb_power_coefficient=cpc,
+        profile_power_coefficient=raw["cp0"],
+        ideal_power_coefficient=cp_ideal,
+        figure_of_merit=cp_ideal / cq,  # Eq. (2.2.26) in hover
+        induced_power_factor=kappa,
+        inflow_ratio=2.0 * ((lam * x) @ w) / (1.0 - x0**2),
+        ct_over_sigma=ct / sigma_mean,
+        **dimensional_totals(ct, cq, raw["cpi"], raw["cp0"], cpc, air_density, s.rotor.radius, s.tip_speed),
+        converged=converged,
+        iterations=raw["iterations"],
+        residual=raw["residual"],
+        stations=stations,
+        solidity=sigma_mean,
+        solver="closed_form" if s.closed_form else "root_finder",
+        tip_loss=s.tip_loss_name,
+        warnings=tuple(warnings),
+    )
+
+
+def _operating_points(first, name, climb_rate, tip_speed):
+    first = np.asarray(first, dtype=float)
+    climb_rate = np.asarray(climb_rate, dtype=float)
+    try:
+        first, climb_rate = np.broadcast_arrays(first, climb_rate)
+    except ValueError:
+        raise RotorEngineError(f"{name} and climb_rate do not broadcast together", parameter=name) from None
+    if first.ndim > 1:
+        raise RotorEngineError(f"{name} and climb_rate must broadcast to a 1-D set of operating points",
+                               parameter=name)
+    first, climb_rate = np.atleast_1d(first).astype(float), np.atleast_1d(climb_rate).astype(float)
+    require(np.isfinite(first), OutsideValidityError, f"{name} must be finite", parameter=name)
+    require(np.isfinite(climb_rate) & (climb_rate >= 0.0), OutsideValidityError,
+            "BEMT here covers hover and climb (finite climb_rate >= 0)", parameter="climb_rate")
+    return first, climb_rate / tip_speed
+
+
+def check_failure_mode(on_failure) -> None:
+    """Refuse an ``on_failure`` other than "raise" or "flag"."""
+    if on_failure not in ("raise", "flag"):
+        raise RotorEngineError(f"on_failure must be 'raise' or 'flag', not {on_failure!r}", parameter="on_failure")
+
+
+def bemt(
+    rotor: Rotor,
+    omega: float,
+    air_density: float,
+    *,
+    collective,
+    climb_rate=0.0,
+    stations: int = 50,
+    spacing: Literal["uniform", "cosine"] = "uniform",
+    tip_loss: Literal["prandtl", "none"] = "prandtl",
+    root_loss: bool = False,
+    tolerance: float = 1e-10,
+    max_iterations: int = 100,
+    speed_of_sound: float | None = None,
+    on_failure: Literal["raise", "flag"] = "raise",
+) -> BemtResult:
+    """Blade element momentum theory of a rotor in hover or axial climb, Eqs. (2.5.35)–(2.5.38), §2.4.
+
+    Parameters
+    ----------
+    rotor : Rotor
+        Geometry and airfoil. θ(x) = rotor.pitch(collective, x), σ(x) = rotor.local_solidity(x).
+    omega : float
+        Rotor speed Ω [rad/s], > 0.
+    air_density : float
+        ρ [kg/m^3], > 0.
+    collective : array_like
+        Pitch at 0.75R, θ_0.75 [rad]; scalar or 1-D, broadcast against ``climb_rate``.
+    climb_rate : array_like
+        V_c [m/s], ≥ 0.
+    stations : int
+        Number of spanwise cells n ≥ 4; the stations are their midpoints [-].
+    spacing : {"uniform", "cosine"}
+        Cell layout, see :data:`STATION_SPACINGS` ("cosine" clusters cells toward the tip).
+    tip_loss : {"prandtl", "none"}
+        Tip-loss model, see :data:`TIP_LOSS_MODELS`.
+    root_loss : bool
+        Multiply F by Prandtl's root factor, f_root = (b/2)(x − x0)/(x|φ|), §2.4.
+    tolerance : float
+        Convergence tolerance on the inflow ratio λ at every station (Newton / bracket step) [-].
+    max_iterations : int
+        Iteration limit of the inflow solver.
+    speed_of_sound : float, optional
+        a [m/s]; when given, the section Mach number ΩR√(x² + λ²)/a is passed to the airfoil (which a
+        tabulated airfoil may use); otherwise the airfoil receives ``mach=None``.
+    on_failure : {"raise", "flag"}
+        A point whose iteration does not converge raises :class:`ConvergenceError` (default) or, with
+        "flag", is returned with ``converged`` False, its (finite) last iterate and a warning.
+
+    Returns
+    -------
+    BemtResult
+        Totals of shape (N,) and spanwise distributions of shape (N, n).
+
+    Raises
+    ------
+    OutsideValidityError
+        C_T ≤ 0 at some point (parameter "collective"), a negative climb rate, bad options.
+    ConvergenceError
+        The inflow iteration did not converge (``on_failure="raise"``).
+
+    Notes
+    -----
+    Linear airfoil (:class:`~rotor_engine.airfoil.LinearAirfoil`): the closed form (2.5.38) at each
+    station, with F(λ) iterated to a fixed point (Newton-accelerated, bracketed). Any other airfoil:
+    the balance residual (σ/2)C_l(θ − λ/x)x² − 4Fλ(λ − λ_c)x is solved per station by a vectorised,
+    bracketed Illinois iteration started from the linear closed form. Both give the same λ for the same
+    lift curve. Totals are midpoint-rule integrals over [x0, 1]; C_P = C_Pi + C_Pc + C_P0 exactly.
+    """
+    check_failure_mode(on_failure)
+    s = _setup(rotor, omega, air_density, stations, spacing, tip_loss, root_loss, tolerance, max_iterations,
+               speed_of_sound)
+    collective, lam_c = _operating_points(collective, "collective", climb_rate, s.tip_speed)
+    return _result(s, _solve(s, collective, lam_c), air_density, on_failure)
+
+
+def bemt_trim(
+    rotor: Rotor,
+    omega: float,
+    air_density: float,
+    *,
+    thrust_coefficient,
+    climb_rate=0.0,
+    stations: int = 50,
+    spacing: Literal["uniform", "cosine"] = "uniform",
+    tip_loss: Literal["prandtl", "none"] = "prandtl",
+    root_loss: bool = False,
+    tolerance: float = 1e-10,
+    max_iterations: int = 100,
+    speed_of_sound: float | None = None,
+    max_collective: float = MAX_COLLECTIVE,
+    collective_tolerance: float = 1e-12,
+    max_trim_iterations: int = 60,
+) -> BemtResult:
+    """BEMT trimmed to a thrust coefficient: the collective giving each target C_T, then :func:`bemt`.
+
+    The collective is found for all targets at once by a bracketed Illinois (regula falsi) iteration on
+    C_T(θ_0.75) − C_T,target, which rises with the collective. It starts from the uniform-inflow BET
+    inverse θ_0.75 = 6C_T/(σa) + (3/2)λ (§2.2, Eq. 2.3.33 for λ) and a probe 2° toward the root;
+    when that does not bracket it, the bracket extends to ±max_collective, and a target still outside
+    is out of reach.
+
+    Parameters
+    ----------
+    thrust_coefficient : array_like
+        Target C_T [-], > 0; scalar or 1-D, broadcast against ``climb_rate``.
+    climb_rate : array_like
+        V_c [m/s], ≥ 0.
+    max_collective : float
+        Largest collective searched [rad] (default 30°).
+    collective_tolerance : float
+        Convergence tolerance on the collective [rad].
+    max_trim_iterations : int
+        Iteration limit of the collective search.
+    rotor, omega, air_density, stations, spacing, tip_loss, root_loss, tolerance, max_iterations,
+    speed_of_sound
+        As for :func:`bemt`.
+
+    Returns
+    -------
+    BemtResult
+        As :func:`bemt`, with ``collective`` the trimmed collective [rad].
+
+    Raises
+    ------
+    NoSolutionError
+        A target is not positive, or out of reach: it needs more than ``max_collective`` (parameter
+        "thrust_coefficient").
+    ConvergenceError
+        The collective search (or an inflow solve) did not converge.
+    """
+    s = _setup(rotor, omega, air_density, stations, spacing, tip_loss, root_loss, tolerance, max_iterations,
+               speed_of_sound)
+    if not (np.isfinite(max_collective) and 0.0 < max_collective < 0.5 * np.pi):
+        raise OutsideValidityError("max_collective must lie in (0, π/2) rad", parameter="max_collective")
+    target, lam_c = _operating_points(thrust_coefficient, "thrust_coefficient", climb_rate, s.tip_speed)
+    require(target > 0.0, NoSolutionError, "target thrust coefficient must be positive (C_T > 0)",
+            parameter="thrust_coefficient")
+
+    last = {}
+
+    def excess(theta):
+        raw = _solve(s, theta, lam_c)
+        if not raw["converged"].all():
+            bad = offending_indices(~raw["converged"])
+            raise ConvergenceError(f"BEMT inflow did not converge while trimming, at operating point(s) {bad}",
+                                   iterations=raw["iterations"], residual=float(np.max(raw["residual"])),
+                                   parameter="thrust_coefficient", indices=bad)
+        last.update(theta=theta, raw=raw)
+        return raw["ct"] - target
+
+    top = np.full_like(target, max_collective)
+    bottom = -top
+    # start: the uniform-inflow BET inverse θ_0.75 = 6C_T/(σa) + (3/2)λ, λ from momentum (the notes'
+    # θ₀ = 6C_T/(σa) + (3/2)√(C_T/2) in hover, §2.2), then a probe TRIM_PROBE toward the root
+    lam_mom = momentum_inflow_ratio(target, lam_c)  # Eq. (2.3.33)
+    guess = 6.0 * target / (s.solidity * rotor.airfoil.lift_curve_slope) + 1.5 * lam_mom
+    guess = np.clip(guess, bottom, top)
+    f_guess = excess(guess)
+    up = f_guess < 0.0  # C_T rises with the collective
+    probe = np.clip(guess + np.where(up, TRIM_PROBE, -TRIM_PROBE), bottom, top)
+    f_probe = excess(probe)
+    a, fa, b, fb = probe, f_probe, guess, f_guess
+    open_ = (f_probe < 0.0) == up  # no sign change yet: bracket up to the collective limit
+    if open_.any():
+        limit = np.where(up, top, bottom)
+        f_limit = excess(limit)
+        require(~(open_ & up) | (f_limit >= 0.0), NoSolutionError,
+                f"target thrust coefficient out of reach: it needs a collective above "
+                f"{np.degrees(max_collective):g}°", parameter="thrust_coefficient")
+        require(~(open_ & ~up) | (f_limit <= 0.0), NoSolutionError,
+                f"target thrust coefficient below what a collective of {-np.degrees(max_collective):g}° gives",
+                parameter="thrust_coefficient")
+        a, fa = np.where(open_, limit, a), np.where(open_, f_limit, fa)
+        b, fb = np.where(open_, probe, b), np.where(open_, f_probe, fb)
+    done = (fb == 0.0) | (np.abs(b - a) <= collective_tolerance)
+    for _ in range(int(max_trim_iterations)):
+        if done.all():
+            break
+        denom = fb - fa
+        flat = denom == 0.0
+        c = np.where(flat, 0.5 * (a + b), b - fb * (b - a) / np.where(flat, 1.0, denom))
+        c = np.clip(c, np.minimum(a, b), np.maximum(a, b))
+        step = np.abs(c - b)
+        fc = excess(np.where(done, b, c))
+        crossed = fc * fb < 0.0
+        a = np.where(done | ~crossed, a, b)
+        fa = np.where(done, fa, np.where(crossed, fb, 0.5 * fa))  # Illinois: halve the retained end
+        b = np.where(done, b, c)
+        fb = np.where(done, fb, fc)
+        done |= (fb == 0.0) | (step <= collective_tolerance) | (np.abs(b - a) <= collective_tolerance)
+    if not done.all():
+        bad = offending_indices(~done)
+        raise ConvergenceError(f"collective trim did not converge at operating point(s) {bad}",
+                               iterations=int(max_trim_iterations), residual=float(np.max(np.abs(fb))),
+                               parameter="thrust_coefficient", indices=bad)
+    raw = last["raw"] if np.array_equal(last["theta"], b) else _solve(s, b, lam_c)
+    return _result(s, raw, air_density, "raise")

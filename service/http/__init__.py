@@ -1,0 +1,1 @@
+"""HTTP plumbing below the routers: the lean route class, request middleware and metrics."""
