@@ -3,7 +3,7 @@
 A :class:`Rotor` is immutable; operating conditions (rotor speed, collective, climb rate) are passed to
 the analyses separately, so one rotor serves any number of concurrent requests.
 
-Conventions (``axial-flight.md``): x = r/R; the blade pitch is θ(x) = θ_0.75 + twist(x) − twist(0.75),
+Conventions (``docs/physics/axial-flight.md``): x = r/R; the blade pitch is θ(x) = θ_0.75 + twist(x) − twist(0.75),
 so the collective is the pitch at 0.75R; angles in radians, lengths in metres.
 """
 

@@ -1,6 +1,6 @@
 """Blade element momentum theory in axial descent and vertical autorotation: §2.4–2.7 of the notes.
 
-Signed convention throughout (``axial-flight.md``): V_c < 0 in descent, λ = (V_c + v)/(ΩR) positive
+Signed convention throughout (``docs/physics/axial-flight.md``): V_c < 0 in descent, λ = (V_c + v)/(ΩR) positive
 down through the disk, λ_c = V_c/(ΩR). Each annulus balances blade-element thrust against the
 annulus ("local") version of an induced-velocity model of :mod:`rotor_engine.descent`:
 

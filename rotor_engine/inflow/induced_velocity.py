@@ -1,6 +1,6 @@
 """Axial descent: the induced velocity over every axial flight state, §2.5.3, §2.6 and §2.6.1 of the notes.
 
-Signed convention throughout (``axial-flight.md``): V_c > 0 in climb, V_c < 0 in descent, the induced
+Signed convention throughout (``docs/physics/axial-flight.md``): V_c > 0 in climb, V_c < 0 in descent, the induced
 velocity v > 0 down through the disk, x = V_c/v_h. Momentum theory holds in the normal working state
 (x ≥ 0, Eq. 2.5.51) and in the windmill brake state (x ≤ −2, Eqs. 2.5.48–2.5.52); between them
 (−2 < x < 0) there is no established slipstream and an empirical curve from

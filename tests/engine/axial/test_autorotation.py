@@ -1,7 +1,7 @@
 """Tests of rotor_engine.autorotation: vertical autorotation with uniform inflow, §2.7.
 
 Verification values come from the notes' closed forms (P. P. Friedmann, AE 545 §2.7, restated in
-shared/physics/axial-flight.md), worked here by hand, never from the code under test; each test names
+docs/physics/axial-flight.md), worked here by hand, never from the code under test; each test names
 its source and tolerance.
 """
 

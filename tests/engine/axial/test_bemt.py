@@ -1,7 +1,7 @@
 """Blade element momentum theory (rotor_engine.bemt) against sources outside the code under test.
 
 Each group names its source and tolerance. Closed forms are written out here from the notes (P. P.
-Friedmann, AE 545, restated in shared/physics/axial-flight.md); independent numerics use scipy's brentq
+Friedmann, AE 545, restated in docs/physics/axial-flight.md); independent numerics use scipy's brentq
 or the engine's separately derived uniform-inflow BET.
 """
 

@@ -1,7 +1,7 @@
 """BEMT in axial descent and vertical autorotation (rotor_engine.bemt_descent) against sources outside it.
 
 Each test names its source and tolerance. Closed forms are the notes' (P. P. Friedmann, AE 545 §2.5–2.7,
-restated in shared/physics/axial-flight.md), worked here by hand; independent numerics are the engine's
+restated in docs/physics/axial-flight.md), worked here by hand; independent numerics are the engine's
 separately derived solvers: bemt.bemt (hover and climb), descent.descent_bet (uniform-inflow BET closed
 by the same induced-velocity curve) and autorotation.vertical_autorotation (uniform inflow, §2.7).
 """

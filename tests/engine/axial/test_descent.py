@@ -1,7 +1,7 @@
 """Tests of rotor_engine.descent: the induced velocity over every axial state, §2.5.3, §2.6, §2.6.1.
 
 Verification values come from the notes (P. P. Friedmann, AE 545, restated in
-shared/physics/axial-flight.md) and from closed forms worked here by hand, never from the code under
+docs/physics/axial-flight.md) and from closed forms worked here by hand, never from the code under
 test; each test names its source and tolerance. The empirical curves are re-coded below from the
 physics page (Johnson's quartic and cubic, Young's lines) so that substitution checks are independent.
 """
