@@ -139,7 +139,7 @@ def finish(response, system: UnitSystem):
         response.units = units_map(response)
         return response
     data = response.model_dump()
-    data["units"] = express(data, system)
+    data["units"] = express(data, system, type(response))
     return type(response).model_validate(data)
 
 

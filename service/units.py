@@ -5,11 +5,13 @@ factory warms it at start-up)."""
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 from functools import cache, lru_cache
 from typing import Any, Literal, get_args
 
 import pint
 from pydantic import BaseModel
+from pydantic.fields import FieldInfo
 from pydantic_core import PydanticCustomError
 
 UnitSystem = Literal["si", "us"]
@@ -20,48 +22,8 @@ UNITS_QUERY_DESCRIPTION = (
 _QUANTITY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
 MAX_QUANTITY_LENGTH = 64
 
-#: SI unit of each dimensional output field (by name; the same name means the same quantity everywhere).
-OUTPUT_UNITS: dict[str, str] = {
-    **dict.fromkeys(("thrust", "weight"), "N"),
-    **dict.fromkeys(("torque",), "N*m"),
-    **dict.fromkeys(
-        ("power", "induced_power", "climb_power", "profile_power", "ideal_power", "hover_power", "excess_power"), "W"
-    ),
-    **dict.fromkeys(
-        (
-            "induced_velocity",
-            "hover_induced_velocity",
-            "far_wake_velocity",
-            "tip_speed",
-            "speed_of_sound",
-            "net_velocity",
-        ),
-        "m/s",
-    ),
-    **dict.fromkeys(("climb_rate", "descent_rate", "small_climb_rate", "climb_rate_intervals"), "m/s"),
-    **dict.fromkeys(("radius", "height", "tip_chord", "chord", "density_altitude"), "m"),
-    "disk_area": "m**2",
-    "disk_loading": "N/m**2",
-    "power_loading": "N/W",
-    "mass_flow": "kg/s",
-    "density": "kg/m**3",
-    "pressure": "Pa",
-    "temperature": "K",
-    "omega": "rad/s",
-    **dict.fromkeys(
-        (
-            "collective",
-            "pitch",
-            "inflow_angle",
-            "angle_of_attack",
-            "mean_angle_of_attack",
-            "design_angle_of_attack",
-            "root_pitch",
-        ),
-        "deg",
-    ),
-}
-#: US customary unit for each SI unit; climb and descent rates go to ft/min, as pilots read them.
+#: US customary unit for each SI unit of an answer field (a field's ``Output.us_unit`` overrides it: climb and
+#: descent rates go to ft/min, as pilots read them).
 US_UNITS = {
     "N": "lbf",
     "N*m": "lbf*ft",
@@ -78,11 +40,30 @@ US_UNITS = {
     "rad/s": "rad/s",
     "deg": "deg",
 }
-US_RATE_FIELDS = {"climb_rate", "descent_rate", "small_climb_rate", "climb_rate_intervals"}
 #: Nested blocks whose numbers are inputs for other endpoints (always SI), never converted.
 SI_ONLY_BLOCKS = {"rotor"}
 #: Answer fields the units map passes over: those blocks, and the maps and lists of text.
 _NO_UNITS = SI_ONLY_BLOCKS | {"units", "models", "warnings"}
+
+
+@dataclass(frozen=True)
+class Output:
+    """An answer field's one declaration of its unit: ``unit`` is its SI unit (degrees for angles), ``us_unit``
+    overrides the US customary unit that ``?units=us`` gives (ft/min for climb and descent rates). The units map,
+    the US conversion and the field's description all read it."""
+
+    unit: str
+    us_unit: str | None = None
+
+
+def unit_label(unit: str) -> str:
+    """How a unit is written in descriptions: ``m**2`` as ``m^2``, ``N*m`` as ``N m``."""
+    return unit.replace("**", "^").replace("*", " ")
+
+
+def output_of(info: FieldInfo) -> Output | None:
+    """The :class:`Output` declaration of a model field, if it has one."""
+    return next((m for m in info.metadata if isinstance(m, Output)), None)
 
 
 @lru_cache(maxsize=1)
@@ -182,28 +163,45 @@ def _unit_plan(model_class: type[BaseModel], prefix: str) -> tuple[tuple[dict[st
     fields that cannot be None, as ``({path: SI unit}, "", None)``; a dimensional field that may be None,
     ``({}, name, SI unit)``; a field that may hold models, ``({}, name, None)``."""
     steps: list[tuple[dict[str, str], str, str | None]] = []
+    for key, (spec, nested) in _unit_fields(model_class).items():
+        if nested is not None:
+            steps.append(({}, key, None))
+        elif _admits_none(model_class.model_fields[key].annotation):
+            steps.append(({}, key, spec.unit))
+        else:
+            if not steps or not steps[-1][0]:
+                steps.append(({}, "", None))
+            steps[-1][0][f"{prefix}{key}"] = spec.unit
+    return tuple(steps)
+
+
+@cache
+def _unit_fields(model_class: type[BaseModel]) -> dict[str, tuple[Output | None, type[BaseModel] | None]]:
+    """The fields of a response model class that carry units, in field order: ``{name: (its Output, None)}`` for
+    a dimensional field, ``{name: (None, model class)}`` for one that holds models (the SI-only blocks and the
+    lists of text left out)."""
+    fields: dict[str, tuple[Output | None, type[BaseModel] | None]] = {}
     for key, field in model_class.model_fields.items():
         if key in _NO_UNITS:
             continue
-        if _holds_models(field.annotation):
-            steps.append(({}, key, None))
-        elif key in OUTPUT_UNITS and _admits_none(field.annotation):
-            steps.append(({}, key, OUTPUT_UNITS[key]))
-        elif key in OUTPUT_UNITS:
-            if not steps or not steps[-1][0]:
-                steps.append(({}, "", None))
-            steps[-1][0][f"{prefix}{key}"] = OUTPUT_UNITS[key]
-    return tuple(steps)
+        nested = _model_in(field.annotation)
+        spec = output_of(field)
+        if nested is not None:
+            fields[key] = (None, nested)
+        elif spec is not None:
+            fields[key] = (spec, None)
+    return fields
+
+
+def _model_in(annotation: Any) -> type[BaseModel] | None:
+    """The model class an annotation holds (itself, or inside a list or union), if any."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return annotation
+    return next((m for m in map(_model_in, get_args(annotation)) if m is not None), None)
 
 
 def _admits_none(annotation: Any) -> bool:
     return annotation is None or annotation is type(None) or any(_admits_none(a) for a in get_args(annotation))
-
-
-def _holds_models(annotation: Any) -> bool:
-    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
-        return True
-    return any(_holds_models(argument) for argument in get_args(annotation))
 
 
 def _convert(value: Any, scale: float) -> Any:
@@ -214,23 +212,27 @@ def _convert(value: Any, scale: float) -> Any:
     return value * scale
 
 
-def express(data: dict[str, Any], system: UnitSystem, prefix: str = "") -> dict[str, str]:
-    """Convert the dimensional fields of a response dict in place to ``system``; returns the units map
-    (dotted field path → unit symbol). Nested dicts and lists of dicts are walked."""
+def us_unit(spec: Output) -> str:
+    """The US customary unit ``?units=us`` gives a field."""
+    return spec.us_unit or US_UNITS[spec.unit]
+
+
+def express(data: dict[str, Any], system: UnitSystem, model_class: type[BaseModel], prefix: str = "") -> dict[str, str]:
+    """Convert the dimensional fields of a dumped ``model_class`` answer in place to ``system``; returns the units
+    map (dotted field path → unit symbol). Nested models and lists of them are walked."""
     units: dict[str, str] = {}
-    for key, value in data.items():
+    for key, (spec, nested) in _unit_fields(model_class).items():
+        value = data.get(key)
         path = f"{prefix}{key}"
-        if key in _NO_UNITS or value is None:
+        if value is None:
             continue
-        if isinstance(value, dict):
-            units.update(express(value, system, f"{path}."))
-        elif isinstance(value, list) and value and isinstance(value[0], dict):
-            for item in value:
-                units.update(express(item, system, f"{path}."))
-        elif key in OUTPUT_UNITS:
-            si = OUTPUT_UNITS[key]
-            target = si if system == "si" else ("ft/min" if key in US_RATE_FIELDS else US_UNITS[si])
-            if target != si:
-                data[key] = _convert(value, factor(si, target))
-            units[path] = target
+        if nested is not None:
+            for item in value if isinstance(value, list) else (value,):
+                if isinstance(item, dict):
+                    units.update(express(item, system, nested, f"{path}."))
+            continue
+        target = spec.unit if system == "si" else us_unit(spec)
+        if target != spec.unit:
+            data[key] = _convert(value, factor(spec.unit, target))
+        units[path] = target
     return units

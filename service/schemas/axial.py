@@ -10,6 +10,7 @@ from pydantic_core import PydanticCustomError
 from rotor_engine.inflow.induced_velocity import InducedVelocityModelName
 
 from .airfoils import NamedAirfoils
+from .base import output
 from .common import (
     MAX_TIP_SPEED,
     MIN_TIP_SPEED,
@@ -88,22 +89,22 @@ class MomentumRequest(ApiModel):
 class MomentumResponse(AnalysisResponse):
     """Momentum-theory results; per-point fields are lists when any operating variable is a list."""
 
-    thrust: FloatOrList = Field(description="Thrust T [N].")
-    climb_rate: FloatOrList = Field(description="Climb velocity V_c [m/s].")
-    induced_velocity: FloatOrList = Field(description="Induced velocity at the disk v [m/s].")
-    hover_induced_velocity: FloatOrList = Field(
-        description="Hover induced velocity v_h = sqrt(T/(2ρA)) [m/s], Eq. (1.1.8)."
+    thrust: FloatOrList = output("Thrust T {unit}.", "N")
+    climb_rate: FloatOrList = output("Climb velocity V_c {unit}.", "m/s", us_unit="ft/min")
+    induced_velocity: FloatOrList = output("Induced velocity at the disk v {unit}.", "m/s")
+    hover_induced_velocity: FloatOrList = output(
+        "Hover induced velocity v_h = sqrt(T/(2ρA)) {unit}, Eq. (1.1.8).", "m/s"
     )
-    far_wake_velocity: NullableFloats = Field(
-        description="Induced velocity in the far wake w = 2v [m/s], Eq. (1.1.7); null where momentum theory fails."
+    far_wake_velocity: NullableFloats = output(
+        "Induced velocity in the far wake w = 2v {unit}, Eq. (1.1.7); null where momentum theory fails.", "m/s"
     )
-    mass_flow: FloatOrList = Field(description="Mass flow through the disk ρA(V_c + v) [kg/s], Eq. (1.1.1).")
-    induced_power: FloatOrList = Field(description="Induced power κ T v [W].")
-    climb_power: FloatOrList = Field(description="Climb power T V_c [W].")
-    ideal_power: FloatOrList = Field(description="Ideal power T (V_c + v) (κ = 1) [W].")
-    power: FloatOrList = Field(description="Power κ T v + T V_c [W].")
-    disk_loading: FloatOrList = Field(description="Disk loading T/A [N/m^2].")
-    power_loading: NullableFloats = Field(description="Power loading T/P [N/W]; null where P <= 0.")
+    mass_flow: FloatOrList = output("Mass flow through the disk ρA(V_c + v) {unit}, Eq. (1.1.1).", "kg/s")
+    induced_power: FloatOrList = output("Induced power κ T v {unit}.", "W")
+    climb_power: FloatOrList = output("Climb power T V_c {unit}.", "W")
+    ideal_power: FloatOrList = output("Ideal power T (V_c + v) (κ = 1) {unit}.", "W")
+    power: FloatOrList = output("Power κ T v + T V_c {unit}.", "W")
+    disk_loading: FloatOrList = output("Disk loading T/A {unit}.", "N/m**2")
+    power_loading: NullableFloats = output("Power loading T/P {unit}; null where P <= 0.", "N/W")
     climb_ratio: FloatOrList = Field(description="x = V_c/v_h [-].")
     induced_velocity_ratio: FloatOrList = Field(description="v/v_h [-].")
     flight_state: str | list[str] = Field(
@@ -113,7 +114,7 @@ class MomentumResponse(AnalysisResponse):
     branch: str | list[str] = Field(description="Which branch or model produced the induced velocity [-].")
     ct: FloatOrList | None = Field(description="Thrust coefficient C_T [-]; null without omega.")
     inflow_ratio: FloatOrList | None = Field(description="Inflow ratio λ = (V_c + v)/(ΩR) [-]; null without omega.")
-    disk_area: float = Field(description="Disk area A = πR² [m^2].")
+    disk_area: float = output("Disk area A = πR² {unit}.", "m**2")
 
 
 class OneOperatingVariable(ApiModel):
@@ -152,30 +153,30 @@ class BladeElementRequest(OneOperatingVariable):
 class BladeElementResponse(AnalysisResponse):
     """Uniform-inflow BET results; per-point fields are lists when any operating variable is a list."""
 
-    collective: FloatOrList = Field(description="Collective pitch at 0.75R [deg].")
-    climb_rate: FloatOrList = Field(description="Climb velocity V_c [m/s].")
+    collective: FloatOrList = output("Collective pitch at 0.75R {unit}.", "deg")
+    climb_rate: FloatOrList = output("Climb velocity V_c {unit}.", "m/s", us_unit="ft/min")
     ct: FloatOrList = Field(description="Thrust coefficient C_T [-], Eq. (2.1.14).")
     cq: FloatOrList = Field(description="Torque coefficient C_Q [-], Eq. (2.2.17).")
     cp: FloatOrList = Field(description="Power coefficient C_P = C_Q [-], Eq. (2.2.20).")
     ct_over_sigma: FloatOrList = Field(description="Blade loading C_T/σ [-].")
     mean_lift_coefficient: FloatOrList = Field(description="Mean lift coefficient 6C_T/σ [-].")
-    mean_angle_of_attack: FloatOrList = Field(description="Mean angle of attack 6C_T/(σa) [deg].")
+    mean_angle_of_attack: FloatOrList = output("Mean angle of attack 6C_T/(σa) {unit}.", "deg")
     profile_drag_coefficient: FloatOrList = Field(description="C_d0 at the mean angle of attack [-], Eq. (2.2.27).")
     inflow_ratio: FloatOrList = Field(description="Inflow ratio λ = (V_c + v)/(ΩR) [-].")
-    induced_velocity: FloatOrList = Field(description="Induced velocity v [m/s].")
+    induced_velocity: FloatOrList = output("Induced velocity v {unit}.", "m/s")
     tip_loss_factor: FloatOrList = Field(description="Betz effective radius B [-] (1 without tip loss), §2.4.")
-    thrust: FloatOrList = Field(description="Thrust T [N].")
-    torque: FloatOrList = Field(description="Shaft torque Q [N m].")
-    power: FloatOrList = Field(description="Shaft power P = QΩ [W], Eq. (2.2.19).")
-    induced_power: FloatOrList = Field(description="Induced power κ T v [W].")
-    climb_power: FloatOrList = Field(description="Climb power T V_c [W].")
-    profile_power: FloatOrList = Field(description="Profile power [W].")
+    thrust: FloatOrList = output("Thrust T {unit}.", "N")
+    torque: FloatOrList = output("Shaft torque Q {unit}.", "N*m")
+    power: FloatOrList = output("Shaft power P = QΩ {unit}, Eq. (2.2.19).", "W")
+    induced_power: FloatOrList = output("Induced power κ T v {unit}.", "W")
+    climb_power: FloatOrList = output("Climb power T V_c {unit}.", "W")
+    profile_power: FloatOrList = output("Profile power {unit}.", "W")
     figure_of_merit: FloatOrList = Field(
         description="Ideal momentum power T(V_c + v) over shaft power [-]: the figure of merit, Eq. (2.2.26), in hover."
     )
     solidity: float = Field(description="Thrust-weighted solidity σ [-].")
-    omega: float = Field(description="Rotor speed Ω [rad/s].")
-    tip_speed: float = Field(description="Tip speed ΩR [m/s].")
+    omega: float = output("Rotor speed Ω {unit}.", "rad/s")
+    tip_speed: float = output("Tip speed ΩR {unit}.", "m/s")
 
 
 ExcessPower = sweep(
@@ -237,17 +238,21 @@ class ClimbResponse(AnalysisResponse):
     """Power curve (climb_rate given) or climb rate from excess power (excess_power given); the fields of
     the other mode are null."""
 
-    climb_rate: FloatOrList = Field(description="Climb velocity V_c [m/s]: the input, or the exact momentum solution.")
-    induced_velocity: FloatOrList = Field(description="Induced velocity v at that climb rate [m/s].")
-    hover_induced_velocity: float = Field(description="Hover induced velocity v_h [m/s].")
-    power: FloatOrList | None = Field(description="Power required κTv + TV_c + profile [W].")
-    induced_power: FloatOrList | None = Field(description="Induced power κTv [W].")
-    climb_power: FloatOrList | None = Field(description="Climb power T V_c [W].")
-    profile_power: FloatOrList | None = Field(description="Profile power [W].")
-    hover_power: FloatOrList | None = Field(description="Power required in hover [W].")
-    excess_power: FloatOrList = Field(description="Power above hover ΔP [W].")
-    small_climb_rate: FloatOrList | None = Field(
-        description="The notes' small-climb approximation V_c ≈ 2ΔP/W (Eq. 2.3.34; 2ΔP/((2 − κ)W) with κ) [m/s]."
+    climb_rate: FloatOrList = output(
+        "Climb velocity V_c {unit}: the input, or the exact momentum solution.", "m/s", us_unit="ft/min"
+    )
+    induced_velocity: FloatOrList = output("Induced velocity v at that climb rate {unit}.", "m/s")
+    hover_induced_velocity: float = output("Hover induced velocity v_h {unit}.", "m/s")
+    power: FloatOrList | None = output("Power required κTv + TV_c + profile {unit}.", "W")
+    induced_power: FloatOrList | None = output("Induced power κTv {unit}.", "W")
+    climb_power: FloatOrList | None = output("Climb power T V_c {unit}.", "W")
+    profile_power: FloatOrList | None = output("Profile power {unit}.", "W")
+    hover_power: FloatOrList | None = output("Power required in hover {unit}.", "W")
+    excess_power: FloatOrList = output("Power above hover ΔP {unit}.", "W")
+    small_climb_rate: FloatOrList | None = output(
+        "The notes' small-climb approximation V_c ≈ 2ΔP/W (Eq. 2.3.34; 2ΔP/((2 − κ)W) with κ) {unit}.",
+        "m/s",
+        us_unit="ft/min",
     )
     relative_difference: FloatOrList | None = Field(description="(small_climb_rate − climb_rate)/climb_rate [-].")
     small_climb_valid: bool | list[bool] | None = Field(
@@ -286,8 +291,8 @@ class BemtDistribution(ApiModel):
 
     x: Matrix = Field(description="Station x = r/R [-].")
     inflow_ratio: Matrix = Field(description="Local inflow ratio λ(x) [-], Eq. (2.5.38).")
-    inflow_angle: Matrix = Field(description="Inflow angle φ = λ/x [deg].")
-    angle_of_attack: Matrix = Field(description="Angle of attack α = θ − φ [deg].")
+    inflow_angle: Matrix = output("Inflow angle φ = λ/x {unit}.", "deg")
+    angle_of_attack: Matrix = output("Angle of attack α = θ − φ {unit}.", "deg")
     lift_coefficient: Matrix = Field(description="Section lift coefficient C_l [-].")
     drag_coefficient: Matrix = Field(description="Section drag coefficient C_d [-].")
     tip_loss_factor: Matrix = Field(description="Prandtl loss factor F [-].")
@@ -308,19 +313,19 @@ class BemtDistribution(ApiModel):
 class BemtResponse(AnalysisResponse):
     """BEMT totals (lists for a sweep), the spanwise distribution and the solver's convergence."""
 
-    collective: FloatOrList = Field(description="Collective pitch at 0.75R [deg].")
-    climb_rate: FloatOrList = Field(description="Climb velocity V_c [m/s].")
+    collective: FloatOrList = output("Collective pitch at 0.75R {unit}.", "deg")
+    climb_rate: FloatOrList = output("Climb velocity V_c {unit}.", "m/s", us_unit="ft/min")
     ct: FloatOrList = Field(description="Thrust coefficient C_T = ∫dC_T [-].")
     cq: FloatOrList = Field(description="Torque coefficient C_Q [-].")
     cp: FloatOrList = Field(description="Power coefficient C_P = C_Q [-].")
     ct_over_sigma: FloatOrList = Field(description="Blade loading C_T/σ [-].")
     inflow_ratio: FloatOrList = Field(description="Disk-mean inflow ratio 2∫λx dx/(1 − x0²) [-].")
-    thrust: FloatOrList = Field(description="Thrust T [N].")
-    torque: FloatOrList = Field(description="Shaft torque Q [N m].")
-    power: FloatOrList = Field(description="Shaft power P [W].")
-    induced_power: FloatOrList = Field(description="Induced power ∫(λ − λ_c) dC_T, dimensional [W].")
-    climb_power: FloatOrList = Field(description="Climb power T V_c [W].")
-    profile_power: FloatOrList = Field(description="Profile power [W].")
+    thrust: FloatOrList = output("Thrust T {unit}.", "N")
+    torque: FloatOrList = output("Shaft torque Q {unit}.", "N*m")
+    power: FloatOrList = output("Shaft power P {unit}.", "W")
+    induced_power: FloatOrList = output("Induced power ∫(λ − λ_c) dC_T, dimensional {unit}.", "W")
+    climb_power: FloatOrList = output("Climb power T V_c {unit}.", "W")
+    profile_power: FloatOrList = output("Profile power {unit}.", "W")
     figure_of_merit: FloatOrList | None = Field(
         description="Ideal momentum power over shaft power [-] (the FM in hover); null in descent."
     )
@@ -333,8 +338,8 @@ class BemtResponse(AnalysisResponse):
     iterations: int = Field(description="Inflow iterations used (largest over the points) [-].")
     residual: FloatOrList = Field(description="Largest blade-element minus momentum thrust residual per point [-].")
     solidity: float = Field(description="Thrust-weighted solidity σ [-].")
-    omega: float = Field(description="Rotor speed Ω [rad/s].")
-    tip_speed: float = Field(description="Tip speed ΩR [m/s].")
+    omega: float = output("Rotor speed Ω {unit}.", "rad/s")
+    tip_speed: float = output("Tip speed ΩR {unit}.", "m/s")
     distribution: BemtDistribution | None = Field(
         description="Spanwise results; null when include_distribution is false."
     )

@@ -8,9 +8,10 @@ import operator
 from typing import Annotated, Any
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, PlainValidator, WithJsonSchema
+from pydantic.fields import FieldInfo
 from pydantic_core import PydanticCustomError
 
-from ..units import absolute_temperature, to_unit
+from ..units import Output, absolute_temperature, to_unit, unit_label
 
 #: Fastest and slowest tip speeds accepted [m/s] (well past any rotor either way; keeps absurd inputs out).
 MAX_TIP_SPEED = 400.0
@@ -31,6 +32,14 @@ class ResponseModel(BaseModel):
     """Base of every answer: a NaN or infinity can never reach the JSON (pydantic would write null)."""
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+def output(description: str, unit: str, *args: Any, us_unit: str | None = None, **kwargs: Any) -> FieldInfo:
+    """A dimensional answer field: ``Field(*args, **kwargs)`` whose description carries ``[unit]`` where it says
+    ``{unit}``, with its :class:`Output` metadata."""
+    info = Field(*args, description=description.format(unit=f"[{unit_label(unit)}]"), **kwargs)
+    info.metadata.append(Output(unit, us_unit))
+    return info
 
 
 _BOUND_CHECKS = {

@@ -20,6 +20,7 @@ from .base import (
     QUANTITY_HINT,
     ApiModel,
     ResponseModel,
+    output,
     quantity,
     sweep,
 )
@@ -97,11 +98,11 @@ class AtmosphereOut(ResponseModel):
 
     model_config = ConfigDict(frozen=True)  # immutable: answers with the same air share one
 
-    density: float = Field(description="Air density used ρ [kg/m^3].")
-    temperature: float | None = Field(description="Static temperature [K]; null when only a density was given.")
-    pressure: float | None = Field(description="Static pressure [Pa]; null when only a density was given.")
-    speed_of_sound: float | None = Field(description="Speed of sound [m/s]; null when only a density was given.")
-    density_altitude: float | None = Field(description="ISA altitude with the same density [m]; null outside the ISA.")
+    density: float = output("Air density used ρ {unit}.", "kg/m**3")
+    temperature: float | None = output("Static temperature {unit}; null when only a density was given.", "K")
+    pressure: float | None = output("Static pressure {unit}; null when only a density was given.", "Pa")
+    speed_of_sound: float | None = output("Speed of sound {unit}; null when only a density was given.", "m/s")
+    density_altitude: float | None = output("ISA altitude with the same density {unit}; null outside the ISA.", "m")
 
 
 Radius = quantity("m", "Rotor radius R [m]", example="26.8 ft", ge=0.01, le=50)

@@ -11,6 +11,7 @@ from rotor_engine.inflow.induced_velocity import InducedVelocityModelName
 
 from .airfoils import NamedAirfoils
 from .axial import INDUCED_VELOCITY_MODEL, FloatOrList, NullableFloats
+from .base import output
 from .common import AnalysisResponse, ApiModel, AtmosphereSpec, ResponseModel, RotorSpec, Weight, quantity, sweep
 
 AutorotationCollective = sweep(
@@ -65,10 +66,12 @@ class PartialPowerRequest(ApiModel):
 class DescentSolution(ResponseModel):
     """One steady axial equilibrium."""
 
-    descent_rate: float = Field(description="Speed of descent −V_c [m/s] (negative: the solution is a climb).")
-    climb_rate: float = Field(description="Signed axial velocity V_c [m/s].")
+    descent_rate: float = output(
+        "Speed of descent −V_c {unit} (negative: the solution is a climb).", "m/s", us_unit="ft/min"
+    )
+    climb_rate: float = output("Signed axial velocity V_c {unit}.", "m/s", us_unit="ft/min")
     flight_state: str = Field(description="Flight state [-].")
-    induced_velocity: float = Field(description="Induced velocity v [m/s].")
+    induced_velocity: float = output("Induced velocity v {unit}.", "m/s")
     momentum_valid: bool = Field(description="Whether momentum theory holds there [-].")
     branch: str = Field(description="Branch or model that produced the induced velocity [-].")
 
@@ -79,17 +82,19 @@ class PartialPowerResponse(AnalysisResponse):
     solutions: list[DescentSolution] = Field(
         description="All equilibria in increasing climb rate (fastest descent first); empty when none."
     )
-    climb_rate_intervals: list[list[float]] = Field(
-        description="Stretches [V_c,min, V_c,max] [m/s] where every climb rate is a solution (flat curves)."
+    climb_rate_intervals: list[list[float]] = output(
+        "Stretches [V_c,min, V_c,max] {unit} where every climb rate is a solution (flat curves).",
+        "m/s",
+        us_unit="ft/min",
     )
     message: str = Field(description="Why there is no solution, or how many there are.")
     ct: float = Field(description="Thrust coefficient C_T = W/(ρA(ΩR)²) [-].")
     cq: float = Field(description="Torque coefficient C_Q [-].")
     inflow_ratio: float = Field(description="λ = (C_Q − C_Q0)/C_T [-], Eq. (2.6.58).")
     net_inflow_ratio: float = Field(description="(V_c + v)/v_h = λ/√(C_T/2) [-], Eq. (2.6.59).")
-    hover_induced_velocity: float = Field(description="v_h [m/s].")
-    power: float = Field(description="Shaft power [W].")
-    hover_power: float = Field(description="Power to hover at this weight [W].")
+    hover_induced_velocity: float = output("v_h {unit}.", "m/s")
+    power: float = output("Shaft power {unit}.", "W")
+    hover_power: float = output("Power to hover at this weight {unit}.", "W")
 
 
 class AutorotationRequest(ApiModel):
@@ -123,22 +128,22 @@ class AutorotationDistribution(ResponseModel):
     dcq_dx: Rows = Field(description="Torque gradient dC_Q/dx = (σ/2)(φC_l + C_d)x³ [-].")
     dct_dx: Rows = Field(description="Thrust gradient dC_T/dx [-].")
     inflow_ratio: Rows = Field(description="Local inflow ratio λ(x) [-] (< 0: upflow).")
-    angle_of_attack: Rows = Field(description="Angle of attack [deg].")
+    angle_of_attack: Rows = output("Angle of attack {unit}.", "deg")
     stalled: list[bool] | list[list[bool]] = Field(description="Whether α exceeds the stall angle [-].")
 
 
 class AutorotationResponse(AnalysisResponse):
     """Autorotation equilibrium per collective; lists when collective is a list."""
 
-    collective: FloatOrList = Field(description="Collective at 0.75R [deg].")
+    collective: FloatOrList = output("Collective at 0.75R {unit}.", "deg")
     inflow_ratio: FloatOrList = Field(description="λ < 0, an upflow [-], Eq. (2.7.63).")
     ct: FloatOrList = Field(description="Thrust coefficient C_T [-], Eq. (2.7.62).")
     cq: FloatOrList = Field(description="Torque coefficient, zero in autorotation [-].")
-    tip_speed: FloatOrList = Field(description="Tip speed carrying the weight ΩR = √(W/(ρAC_T)) [m/s].")
-    omega: FloatOrList = Field(description="Rotor speed Ω [rad/s].")
-    descent_rate: FloatOrList = Field(description="Speed of descent [m/s] (slowest equilibrium).")
-    climb_rate: FloatOrList = Field(description="Signed axial velocity V_c [m/s].")
-    induced_velocity: FloatOrList = Field(description="Induced velocity v [m/s].")
+    tip_speed: FloatOrList = output("Tip speed carrying the weight ΩR = √(W/(ρAC_T)) {unit}.", "m/s")
+    omega: FloatOrList = output("Rotor speed Ω {unit}.", "rad/s")
+    descent_rate: FloatOrList = output("Speed of descent {unit} (slowest equilibrium).", "m/s", us_unit="ft/min")
+    climb_rate: FloatOrList = output("Signed axial velocity V_c {unit}.", "m/s", us_unit="ft/min")
+    induced_velocity: FloatOrList = output("Induced velocity v {unit}.", "m/s")
     net_inflow_ratio: FloatOrList = Field(description="(V_c + v)/v_h [-], Eq. (2.7.64).")
     flight_state: str | list[str] = Field(description="Flight state of the descent [-].")
     momentum_valid: bool | list[bool] = Field(description="Whether momentum theory holds there [-].")
@@ -153,7 +158,7 @@ class AutorotationResponse(AnalysisResponse):
     profile_drag_coefficient: FloatOrList | None = Field(
         description="C_d0 used [-] (method uniform; with bemt each station has its own C_d, see distribution)."
     )
-    hover_induced_velocity: float = Field(description="v_h at this weight [m/s].")
+    hover_induced_velocity: float = output("v_h at this weight {unit}.", "m/s")
     distribution: AutorotationDistribution | None = Field(
         description="Method bemt: the spanwise distribution at C_Q = 0 (lists per collective for a sweep)."
     )
@@ -175,16 +180,16 @@ class EnvelopeRequest(ApiModel):
 class EnvelopeResponse(AnalysisResponse):
     """Arrays over the climb rates, ready to plot."""
 
-    climb_rate: list[float] = Field(description="V_c [m/s].")
+    climb_rate: list[float] = output("V_c {unit}.", "m/s", us_unit="ft/min")
     climb_ratio: list[float] = Field(description="x = V_c/v_h [-].")
-    collective: list[float] = Field(description="Collective at 0.75R for T = W [deg].")
-    power: list[float] = Field(description="Shaft power required [W] (negative: the rotor extracts power).")
-    induced_power: list[float] = Field(description="Induced power T v [W].")
-    climb_power: list[float] = Field(description="Climb power T V_c [W].")
-    profile_power: list[float] = Field(description="Profile power [W].")
-    induced_velocity: list[float] = Field(description="Induced velocity v [m/s].")
+    collective: list[float] = output("Collective at 0.75R for T = W {unit}.", "deg")
+    power: list[float] = output("Shaft power required {unit} (negative: the rotor extracts power).", "W")
+    induced_power: list[float] = output("Induced power T v {unit}.", "W")
+    climb_power: list[float] = output("Climb power T V_c {unit}.", "W")
+    profile_power: list[float] = output("Profile power {unit}.", "W")
+    induced_velocity: list[float] = output("Induced velocity v {unit}.", "m/s")
     inflow_ratio: list[float] = Field(description="λ = (V_c + v)/(ΩR) [-].")
     flight_state: list[str] = Field(description="Flight state [-].")
     momentum_valid: list[bool] = Field(description="Whether momentum theory holds [-].")
-    hover_induced_velocity: float = Field(description="v_h [m/s].")
+    hover_induced_velocity: float = output("v_h {unit}.", "m/s")
     ct: float = Field(description="Thrust coefficient C_T [-].")

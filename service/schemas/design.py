@@ -5,6 +5,7 @@ from __future__ import annotations
 from pydantic import Field, model_validator
 from pydantic_core import PydanticCustomError
 
+from .base import output
 from .common import (
     MAX_TIP_SPEED,
     MIN_TIP_SPEED,
@@ -65,14 +66,14 @@ class OptimumHoverRotorRequest(ApiModel):
 class DesignedRotor(ApiModel):
     """The design as a `rotor` block that the analysis endpoints accept (tables in x)."""
 
-    radius: float = Field(description="Rotor radius R [m].")
+    radius: float = output("Rotor radius R {unit}.", "m")
     blade_count: int = Field(description="Number of blades b [-].")
-    chord: SpanTable = Field(description="Chord table c(x) [m].")
+    chord: SpanTable = output("Chord table c(x) {unit}.", "m")
     twist: SpanTable = Field(
         description="Twist table [deg]: the pitch θ(x); pitch = collective + twist(x) − twist(0.75)."
     )
     root_cutout: float = Field(description="Root cut-out x0 [-].")
-    tip_speed: float = Field(description="Tip speed ΩR [m/s].")
+    tip_speed: float = output("Tip speed ΩR {unit}.", "m/s")
     airfoil: AirfoilSpec = Field(description="Section aerodynamics.")
 
 
@@ -80,27 +81,27 @@ class OptimumHoverRotorResponse(AnalysisResponse):
     """The optimum rotor's geometry (spanwise arrays) and its hover performance."""
 
     x: list[float] = Field(description="Stations x = r/R [-].")
-    chord: list[float] = Field(description="Chord c(x) = c_t/x [m].")
-    pitch: list[float] = Field(description="Pitch θ(x) = α_opt + λ/x [deg], Eq. (2.5.46).")
+    chord: list[float] = output("Chord c(x) = c_t/x {unit}.", "m")
+    pitch: list[float] = output("Pitch θ(x) = α_opt + λ/x {unit}, Eq. (2.5.46).", "deg")
     local_solidity: list[float] = Field(description="Local solidity σ(x) [-].")
-    inflow_angle: list[float] = Field(description="Inflow angle φ = λ/x [deg].")
+    inflow_angle: list[float] = output("Inflow angle φ = λ/x {unit}.", "deg")
     inflow_ratio: float = Field(description="Uniform inflow ratio λ [-], Eq. (2.5.45).")
-    induced_velocity: float = Field(description="Induced velocity v [m/s].")
-    tip_chord: float = Field(description="Tip chord c_t [m].")
+    induced_velocity: float = output("Induced velocity v {unit}.", "m/s")
+    tip_chord: float = output("Tip chord c_t {unit}.", "m")
     equivalent_solidity: float = Field(description="Thrust-weighted solidity σ_e [-].")
-    design_angle_of_attack: float = Field(description="Design angle of attack α_opt [deg].")
+    design_angle_of_attack: float = output("Design angle of attack α_opt {unit}.", "deg")
     design_lift_coefficient: float = Field(description="Design lift coefficient C_l,opt [-].")
     profile_drag_coefficient: float = Field(description="C_d at α_opt [-].")
-    collective: float = Field(description="Pitch at 0.75R [deg].")
-    root_pitch: float = Field(description="Pitch at the root cut-out [deg], the largest on the blade.")
+    collective: float = output("Pitch at 0.75R {unit}.", "deg")
+    root_pitch: float = output("Pitch at the root cut-out {unit}, the largest on the blade.", "deg")
     ct: float = Field(description="Thrust coefficient C_T [-].")
     ct_over_sigma: float = Field(description="Blade loading C_T/σ_e [-].")
     cq: float = Field(description="Torque coefficient C_Q [-].")
     cp: float = Field(description="Power coefficient C_P [-].")
     figure_of_merit: float = Field(description="Figure of merit [-], Eq. (2.2.26).")
-    thrust: float = Field(description="Thrust T [N].")
-    torque: float = Field(description="Torque Q [N m].")
-    power: float = Field(description="Power P [W].")
-    induced_power: float = Field(description="Induced power [W].")
-    profile_power: float = Field(description="Profile power [W].")
+    thrust: float = output("Thrust T {unit}.", "N")
+    torque: float = output("Torque Q {unit}.", "N*m")
+    power: float = output("Power P {unit}.", "W")
+    induced_power: float = output("Induced power {unit}.", "W")
+    profile_power: float = output("Profile power {unit}.", "W")
     rotor: DesignedRotor = Field(description="The design as a rotor block, ready for /v1/axial/bemt.")

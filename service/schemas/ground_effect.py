@@ -10,6 +10,7 @@ from pydantic_core import PydanticCustomError
 from rotor_engine.inflow.ground_effect import GROUND_EFFECT_MODELS
 
 from .axial import FloatOrList
+from .base import output
 from .common import AnalysisResponse, ApiModel, AtmosphereSpec, Radius, quantity, sweep
 
 GroundEffectModelName = Literal[tuple(GROUND_EFFECT_MODELS)]  # type: ignore[valid-type]
@@ -70,14 +71,14 @@ class GroundEffectRequest(ApiModel):
 class GroundEffectResponse(AnalysisResponse):
     """Ground-effect ratios; per-point fields are lists when height or forward_speed is a list."""
 
-    height: FloatOrList = Field(description="Height z [m].")
+    height: FloatOrList = output("Height z {unit}.", "m")
     height_ratio: FloatOrList = Field(description="z/R [-].")
     thrust_ratio: FloatOrList = Field(description="T/T∞ at constant power, K₁ [-].")
     power_ratio: FloatOrList = Field(
         description="Induced power P/P∞ at constant thrust [-] (K₁^(-3/2) for Cheeseman–Bennett)."
     )
     speed_ratio: FloatOrList = Field(description="Forward speed over induced velocity V/v_i [-].")
-    induced_velocity: float | None = Field(description="Induced velocity out of ground effect used [m/s].")
+    induced_velocity: float | None = output("Induced velocity out of ground effect used {unit}.", "m/s")
     cq: FloatOrList | None = Field(
         description="Hover C_Q in ground effect at constant power, σC_d0/8 + (C_T/K₁)^1.5/√2 [-]."
     )

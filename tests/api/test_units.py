@@ -6,11 +6,15 @@ lbf and A in ft² (Eq. 2.5.50, printed to 3 digits).
 """
 
 import math
+import re
+import typing
 
 import pytest
+from pydantic import BaseModel
 
 from service.examples import EXAMPLES
-from service.units import express
+from service.main import create_app
+from service.units import SI_ONLY_BLOCKS, US_UNITS, express, factor, output_of, unit_label, us_unit
 from tests.api.conftest import ROTOR, assert_problem
 
 pytestmark = pytest.mark.anyio
@@ -118,5 +122,43 @@ async def test_units_map_names_every_dimensional_field_as_the_dump_walk_does(cli
     """The units map (SI: built from per-class plans) against express() walking the dumped answer."""
     answer = (await client.request(method, path, json=body)).json()
     system = "us" if "units=us" in path else "si"
-    walked = express({k: v for k, v in answer.items() if k != "units"}, system)
+    route = next(r for r in create_app().routes if getattr(r, "path", None) == path.split("?")[0])
+    walked = express({k: v for k, v in answer.items() if k != "units"}, system, route.response_model)
     assert list(answer["units"].items()) == list(walked.items())  # the same paths, units and order
+
+
+def _response_models():
+    """Every analysis answer model class, and the models inside it, but for the SI-only blocks (the airfoil
+    parser's answer describes the parsed table with a units map of its own)."""
+    routes = [r for r in create_app().routes if getattr(r, "response_model", None)]
+    seen, todo = set(), [r.response_model for r in routes if not r.path.startswith("/v1/airfoils")]
+    while todo:
+        model = todo.pop()
+        if model in seen:
+            continue
+        seen.add(model)
+        todo += [m for k, f in model.model_fields.items() if k not in SI_ONLY_BLOCKS for m in _models_in(f.annotation)]
+    return sorted(seen, key=lambda m: m.__name__)
+
+
+def _models_in(annotation):
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    return [m for a in typing.get_args(annotation) for m in _models_in(a)]
+
+
+@pytest.mark.parametrize("model", _response_models(), ids=lambda m: m.__name__)
+def test_every_dimensional_answer_field_declares_its_unit_once(model):
+    """A description that names a unit in brackets (other than [-]) belongs to a field with an Output declaration,
+    and that declaration's unit is the one the description shows (the description is made from it)."""
+    for name, field in model.model_fields.items():
+        if name in {"rotor", "units", "models", "warnings"}:
+            continue
+        spec = output_of(field)
+        shown = re.findall(r"\[([^\]\-][^\]]*)\]", field.description or "")
+        units = [s for s in shown if s in {unit_label(u) for u in US_UNITS} | {"deg", "K"}]
+        if spec is None:
+            assert not units, f"{model.__name__}.{name} names {units} but declares no Output unit"
+        else:
+            assert f"[{unit_label(spec.unit)}]" in field.description
+            assert factor(spec.unit, us_unit(spec)) > 0  # pint knows both units and they share a dimension
