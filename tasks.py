@@ -66,7 +66,7 @@ def main(argv: list[str]) -> int:
         return run(PYTHON, "-m", "tests.api.readme_examples")
     if task == "lint":
         ensure_venv("test")
-        return run(PYTHON, "-m", "ruff", "check", "rotor_engine", "service", "tests", "benchmarks", "tasks.py", *extra)
+        return run(PYTHON, "-m", "ruff", "check", "rotor_engine", "service", "tests", "benchmarks", "tools", "tasks.py", *extra)
     if task == "bench":
         ensure_venv("test")
         return run(PYTHON, "benchmarks/run.py", *extra)

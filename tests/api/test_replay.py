@@ -1,0 +1,105 @@
+"""The replay harness of issue 11 (tools/replay.py): behaviour unchanged against a baseline revision.
+
+The replay itself is slow (both apps answer about 900 requests) and needs the baseline commit, which a shallow
+clone lacks: it runs only with ``ROTOR_REPLAY=1`` (``ROTOR_REPLAY=1 python3 tasks.py test -m replay``). The
+other tests check the harness's corpus and its comparison on answers written here by hand.
+"""
+
+import base64
+import json
+import os
+import subprocess
+
+import pytest
+
+from tools import replay
+
+
+def _answer(body: dict, status: int = 200, content_type: str = "application/json") -> dict:
+    """An answer as a side reports it."""
+    raw = json.dumps(body, separators=(",", ":")).encode()
+    headers = [["content-length", str(len(raw))], ["content-type", content_type], ["x-request-id", "abc"]]
+    return {"status": status, "headers": headers, "body": base64.b64encode(raw).decode()}
+
+
+def _baseline_present() -> bool:
+    found = subprocess.run(["git", "cat-file", "-e", f"{replay.DEFAULT_BASELINE}^{{commit}}"], cwd=replay.ROOT,
+                           capture_output=True)
+    return found.returncode == 0
+
+
+@pytest.mark.replay
+@pytest.mark.skipif(os.environ.get("ROTOR_REPLAY") != "1", reason="set ROTOR_REPLAY=1 to replay against the baseline")
+def test_the_working_tree_answers_every_request_as_the_baseline(capsys):
+    if not _baseline_present():
+        pytest.skip(f"baseline {replay.DEFAULT_BASELINE} is not in this clone")
+    status = replay.main(["--show", "40"])
+    out = capsys.readouterr().out
+    assert status == 0, out
+    assert " 0 differ" in out and " 0 elsewhere" in out
+
+
+def test_the_corpus_covers_every_operation_and_the_suites_bad_input():
+    from tests.api.test_bad_input import CASES, REVIEW_CASES
+
+    spec = replay.this_tree_openapi()
+    requests = replay.corpus(spec)
+    assert len(requests) >= 300
+    documented = {(method.upper(), path) for path, item in spec["paths"].items() for method in item}
+    assert documented <= {(r.method, r.path.split("?")[0]) for r in requests}
+    assert sum(r.label.startswith("bad input: ") for r in requests) == len(CASES) + len(REVIEW_CASES)
+    assert requests[-1].path == "/metrics"
+    assert len({r.key() for r in requests}) == len(requests)
+
+
+def test_answers_differing_only_in_request_ids_are_identical():
+    old = _answer({"status": 422, "detail": "thrust: must be >= 0.01", "request_id": "3f2c"}, 422,
+                  "application/problem+json")
+    new = _answer({"status": 422, "detail": "thrust: must be >= 0.01", "request_id": "91a3"}, 422,
+                  "application/problem+json")
+    new["headers"][2][1] = "another id"
+    assert replay.response_differences(old, new) == []
+
+
+def test_a_changed_number_is_named_by_its_json_path():
+    old = _answer({"ct": [0.005, 0.00625], "units": {}})
+    new = _answer({"ct": [0.005, 0.006250000000000001], "units": {}})
+    assert replay.response_differences(old, new) == ["$.ct[1]: 0.00625 -> 0.006250000000000001"]
+
+
+def test_key_order_and_the_sign_of_zero_are_differences():
+    assert replay.response_differences(_answer({"a": 1, "b": 2}), _answer({"b": 2, "a": 1})) == [
+        '$ (key order): ["a", "b"] -> ["b", "a"]'
+    ]
+    assert replay.response_differences(_answer({"a": 0.0}), _answer({"a": -0.0})) == ["$.a: 0.0 -> -0.0"]
+
+
+def test_a_changed_status_shows_both_bodies():
+    lines = replay.response_differences(_answer({"ct": 0.005}), _answer({"detail": "no"}, 422,
+                                                                        "application/problem+json"))
+    assert lines == ["status 200 -> 422", "content-type application/json -> application/problem+json",
+                     'body {"ct":0.005} -> {"detail":"no"}']
+
+
+def test_metrics_timings_are_ignored_but_request_counts_are_not():
+    def metrics(count: int, seconds: float) -> dict:
+        text = (f"# TYPE rotor_http_requests counter\nrotor_http_requests_total{{route=\"/livez\"}} {count}.0\n"
+                f"rotor_http_request_duration_seconds_sum{{route=\"/livez\"}} {seconds}\n")
+        return {"status": 200, "headers": [["content-type", "text/plain; version=0.0.4; charset=utf-8"]],
+                "body": base64.b64encode(text.encode()).decode()}
+
+    assert replay.response_differences(metrics(3, 0.01), metrics(3, 0.02)) == []
+    assert replay.response_differences(metrics(3, 0.01), metrics(4, 0.01))[0].startswith("body bytes differ")
+
+
+def test_openapi_differences_in_descriptions_and_new_operations_are_told_apart():
+    old = {"paths": {"/a": {"post": {"description": "Old words.", "parameters": [{"maximum": 50}]}}},
+           "components": {"schemas": {"A": {"type": "object"}}}}
+    new = {"paths": {"/a": {"post": {"description": "Better words.", "parameters": [{"maximum": 60}]},
+                            "get": {"description": "New."}},
+                     "/b": {"post": {}}},
+           "components": {"schemas": {"A": {"type": "object", "title": "A"}, "B": {"type": "object"}}}}
+    descriptions, added, others = replay.openapi_differences(old, new)
+    assert descriptions == ["$.paths./a.post.description: Old words. -> Better words."]
+    assert added == ["$.components.schemas.B", "$.paths./a.get", "$.paths./b"]
+    assert others == ['$.components.schemas.A.title: <absent> -> A', "$.paths./a.post.parameters[0].maximum: 50 -> 60"]
