@@ -66,7 +66,8 @@ def main(argv: list[str]) -> int:
         return run(PYTHON, "-m", "tests.api.readme_examples")
     if task == "lint":
         ensure_venv("test")
-        return run(PYTHON, "-m", "ruff", "check", "rotor_engine", "service", "tests", "benchmarks", "tools", "tasks.py", *extra)
+        checked = ("rotor_engine", "service", "tests", "benchmarks", "tools", "tasks.py")
+        return run(PYTHON, "-m", "ruff", "check", *checked, *extra)
     if task == "bench":
         ensure_venv("test")
         return run(PYTHON, "benchmarks/run.py", *extra)
