@@ -544,6 +544,17 @@ class TableAirfoil:
         object.__setattr__(self, "zero_lift_angle", zero_lift)
         object.__setattr__(self, "stall_angle", stall)
 
+    @property
+    def coverage_warnings(self) -> list[str]:
+        """What the tables leave out that an analysis may need: compressibility (a single Mach number) and stall
+        (no lift maximum within :data:`STALL_SEARCH_RANGE` of zero lift)."""
+        problems = []
+        if len(self.lift.mach) == 1:
+            problems.append("one Mach number only: compressibility is not represented")
+        if self.stall_angle is None:
+            problems.append("no lift maximum within 30 deg of zero lift: stall is not represented")
+        return problems
+
     def lift_coefficient(self, alpha, mach=None, x=None):
         """C_l [-] at ``alpha`` [rad], ``mach`` [-] (None: lowest tabulated), clamped; ``x`` is ignored."""
         return self.lift.evaluate(alpha, mach)

@@ -20,11 +20,6 @@ async def parse_airfoil(body: AirfoilParseRequest) -> AirfoilParseResponse:
         raise ProblemError.invalid_field("body", "give exactly one of c81 or xfoil")
     airfoil = convert.table_airfoil(body, None)
     tables = {name: getattr(airfoil, name) for name in ("lift", "drag", "moment") if getattr(airfoil, name) is not None}
-    problems = []
-    if len(airfoil.lift.mach) == 1:
-        problems.append("one Mach number only: compressibility is not represented")
-    if airfoil.stall_angle is None:
-        problems.append("no lift maximum within 30 deg of zero lift: stall is not represented")
     return AirfoilParseResponse(
         table=AirfoilTableData.model_validate(airfoil.to_dict()),
         grids={
@@ -39,7 +34,7 @@ async def parse_airfoil(body: AirfoilParseRequest) -> AirfoilParseResponse:
         lift_curve_slope=airfoil.lift_curve_slope,
         zero_lift_angle=math.degrees(airfoil.zero_lift_angle),
         stall_angle=None if airfoil.stall_angle is None else math.degrees(airfoil.stall_angle),
-        problems=problems,
+        problems=airfoil.coverage_warnings,
         units={
             "lift_curve_slope": "1/rad",
             "zero_lift_angle": "deg",

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import math
-
 from fastapi import Query, Request
 
-from rotor_engine.inflow import ground_effect, momentum
+from rotor_engine.axial import analysis
 
 from .. import convert
+from ..adapter import fill
 from ..config import settings_of
 from ..http.routing import topic_router
 from ..schemas.ground_effect import GroundEffectRequest, GroundEffectResponse
@@ -16,7 +15,6 @@ from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
 
 UNITS = Query("si", description=UNITS_QUERY_DESCRIPTION)
 router = topic_router("ground effect", "/v1")
-_FIELDS = {name: (name, 1.0) for name in ("height_ratio", "thrust_ratio", "power_ratio", "speed_ratio")}
 
 
 @router.post(
@@ -31,34 +29,28 @@ async def ground_effect_ratios(
     settings = settings_of(request)
     _, sweep = convert.check_sweep(settings.max_sweep_points, height=body.height, forward_speed=body.forward_speed)
     air = convert.air_state(body.atmosphere)
-    induced = body.induced_velocity
-    if induced is None and body.thrust is not None:
-        induced = float(momentum.hover_induced_velocity(body.thrust, math.pi * body.radius**2, air.density))
-    result = ground_effect.ground_effect(body.radius, body.height, body.model, body.forward_speed, induced)
-    cq = None
-    if body.ct is not None:
-        cq = convert.per_point(
-            ground_effect.torque_coefficient_in_ground_effect(
-                body.ct, body.solidity, body.profile_drag_coefficient, result.thrust_ratio
-            ),
-            sweep,
-        )
-    return convert.finish(
-        GroundEffectResponse(
-            **convert.fields(result, sweep, _FIELDS),
-            height=convert.per_point(result.height_ratio, sweep, body.radius),
-            induced_velocity=induced,
-            cq=cq,
-            models={
-                "ground_effect": f"{body.model}: {result.reference}",
-                "induced_velocity": "given"
-                if body.induced_velocity is not None
-                else "hover momentum from thrust (notes Eq. 1.1.8)"
-                if induced is not None
-                else "not needed (hover)",
-            },
-            warnings=list(result.warnings),
-            atmosphere=convert.atmosphere_out(air),
-        ),
-        units,
+    found = analysis.ground_effect(
+        body.radius,
+        body.height,
+        body.model,
+        air.density,
+        forward_speed=body.forward_speed,
+        induced_velocity=body.induced_velocity,
+        thrust=body.thrust,
+        thrust_coefficient=body.ct,
+        solidity=body.solidity,
+        profile_drag_coefficient=body.profile_drag_coefficient,
     )
+    cq = found.quantities["torque_coefficient"]
+    answer = fill(
+        GroundEffectResponse,
+        found.result,
+        sweep,
+        height=convert.per_point(found.result.height_ratio, sweep, body.radius),
+        induced_velocity=found.quantities["induced_velocity"],
+        cq=None if cq is None else convert.per_point(cq, sweep),
+        models=found.notes,
+        warnings=list(found.warnings),
+        atmosphere=convert.atmosphere_out(air),
+    )
+    return convert.finish(GroundEffectResponse(**answer), units)

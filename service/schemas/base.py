@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import operator
+from dataclasses import dataclass
 from typing import Annotated, Any
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, PlainValidator, WithJsonSchema
@@ -32,6 +33,19 @@ class ResponseModel(BaseModel):
     """Base of every answer: a NaN or infinity can never reach the JSON (pydantic would write null)."""
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+@dataclass(frozen=True)
+class EngineName:
+    """Field metadata: the engine attribute an answer field comes from, where its name differs."""
+
+    attribute: str
+
+
+def engine_name(attribute: str, info: FieldInfo) -> FieldInfo:
+    """``info`` (a ``Field(...)`` or :func:`output`) taking its value from the engine's ``attribute``."""
+    info.metadata.append(EngineName(attribute))
+    return info
 
 
 def output(description: str, unit: str, *args: Any, us_unit: str | None = None, **kwargs: Any) -> FieldInfo:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pydantic import Field, model_validator
 from pydantic_core import PydanticCustomError
 
-from .base import output
+from .base import engine_name, output
 from .common import (
     MAX_TIP_SPEED,
     MIN_TIP_SPEED,
@@ -80,7 +80,7 @@ class DesignedRotor(ApiModel):
 class OptimumHoverRotorResponse(AnalysisResponse):
     """The optimum rotor's geometry (spanwise arrays) and its hover performance."""
 
-    x: list[float] = Field(description="Stations x = r/R [-].")
+    x: list[float] = engine_name("stations", Field(description="Stations x = r/R [-]."))
     chord: list[float] = output("Chord c(x) = c_t/x {unit}.", "m")
     pitch: list[float] = output("Pitch θ(x) = α_opt + λ/x {unit}, Eq. (2.5.46).", "deg")
     local_solidity: list[float] = Field(description="Local solidity σ(x) [-].")
