@@ -21,13 +21,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotor_engine import airfoils as _airfoils
+
 from ..errors import OutsideValidityError
 from .planes import ReferencePlanes, hub_plane, reference_planes
-
-try:
-    from rotor_engine import airfoils as _airfoils
-except ImportError:  # before the airfoil modules moved into a package
-    from rotor_engine import airfoil as _airfoils
 
 #: Radial station of the collective [-].
 COLLECTIVE_STATION = 0.75

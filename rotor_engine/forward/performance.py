@@ -24,13 +24,10 @@ import numpy as np
 from scipy.optimize import brentq
 from scipy.optimize.elementwise import find_root
 
+from rotor_engine import airfoils as _airfoils
+
 from ..atmosphere import isa
 from ..errors import OutsideValidityError
-
-try:
-    from rotor_engine import airfoils as _airfoils
-except ImportError:  # before the airfoil modules moved into their package
-    from rotor_engine import airfoil as _airfoils
 
 #: Standard sea-level density of the power lapse ρ₀ [kg/m^3].
 SEA_LEVEL_DENSITY = 1.225

@@ -26,6 +26,8 @@ from functools import partial
 import numpy as np
 import scipy.optimize
 
+from rotor_engine import airfoils as _airfoils
+
 from ..errors import ConvergenceError, NoSolutionError, OutsideValidityError, RotorEngineError
 from ..inflow.glauert import glauert_inflow
 from ..rotor import Linear, Rotor, linear_twist
@@ -37,11 +39,6 @@ from .closed_form import (
     BladeProperties,
     closed_form_rotor,
 )
-
-try:
-    from rotor_engine import airfoils as _airfoils
-except ImportError:  # before the airfoil modules moved into a package
-    from rotor_engine import airfoil as _airfoils
 
 #: Trim is accepted when every residual is below this (residuals are ÷ C_W) [-].
 TRIM_TOLERANCE = 1e-9
