@@ -66,7 +66,7 @@ def main(argv: list[str]) -> int:
         return run(PYTHON, "-m", "tests.api.readme_examples")
     if task == "lint":
         ensure_venv("test")
-        checked = ("rotor_engine", "service", "tests", "benchmarks", "tools", "tasks.py")
+        checked = ("rotor_engine", "service", "rotor_client", "tests", "benchmarks", "tools", "tasks.py")
         return run(PYTHON, "-m", "ruff", "check", *checked, *extra)
     if task == "bench":
         ensure_venv("test")

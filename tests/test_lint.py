@@ -9,7 +9,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_ruff_reports_nothing():
-    checked = ["rotor_engine", "service", "tests", "benchmarks", "tools", "tasks.py"]
+    checked = ["rotor_engine", "service", "rotor_client", "tests", "benchmarks", "tools", "tasks.py"]
     result = subprocess.run([sys.executable, "-m", "ruff", "check", *checked], cwd=ROOT, capture_output=True,
                             text=True, timeout=120)
     assert result.returncode == 0, result.stdout + result.stderr
