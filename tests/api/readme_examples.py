@@ -1,4 +1,4 @@
-"""Render the README's examples section from service/examples.py with the app's real answers."""
+"""Render docs/examples.md's examples section from service/examples.py with the app's real answers."""
 
 import asyncio
 import json
@@ -10,7 +10,7 @@ import httpx
 from service.examples import EXAMPLES
 from service.main import create_app
 
-README = Path(__file__).resolve().parents[2] / "README.md"
+README = Path(__file__).resolve().parents[2] / "docs" / "examples.md"
 START, END = "<!-- examples:start -->", "<!-- examples:end -->"
 BLOCK = re.compile(r"```json\n(.*?)\n```", re.S)
 

@@ -1,12 +1,15 @@
-"""The README's example requests and responses are what the service really answers."""
+"""The documented example requests and answers (docs/examples.md) are what the service really answers, and the
+README stays a short front page whose endpoint table lists every route."""
 
 import json
+from pathlib import Path
 
 import pytest
 
+from service.main import create_app
 from tests.api.readme_examples import BLOCK, answers, readme_section
 
-STALE = "README examples are stale: run `python3 tasks.py examples`"
+STALE = "docs/examples.md is stale: run `python3 tasks.py examples`"
 
 
 def test_readme_examples_match_the_service():
@@ -33,3 +36,21 @@ def _assert_close(shown, real, where: str) -> None:
         assert shown == pytest.approx(real, rel=1e-9, abs=1e-12), f"{STALE} ({where})"
     else:
         assert shown == real, f"{STALE} ({where})"
+
+
+README = Path(__file__).resolve().parents[2] / "README.md"
+
+
+def test_readme_is_a_short_front_page():
+    assert len(README.read_bytes()) < 10_240
+
+
+def test_readme_endpoint_table_lists_every_route():
+    table = README.read_text(encoding="utf-8").split("## Endpoints", 1)[1].split("\n## ", 1)[0]
+    paths = {route.path for route in create_app().routes if getattr(route, "path", "").startswith("/v1/")}
+    missing = sorted(p for p in paths if f"`{next(iter(_methods(p)))} {p}`" not in table and f" {p}`" not in table)
+    assert not missing, f"README's endpoint table lacks {missing}"
+
+
+def _methods(path):
+    return [m for r in create_app().routes if getattr(r, "path", None) == path for m in r.methods]
