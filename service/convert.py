@@ -9,7 +9,7 @@ import numpy as np
 
 from rotor_engine import atmosphere
 from rotor_engine.airfoils import c81, xfoil
-from rotor_engine.airfoils.models import AirfoilFileError, LinearAirfoil, SectionedAirfoil, TableAirfoil
+from rotor_engine.airfoils.models import LinearAirfoil, SectionedAirfoil, TableAirfoil
 from rotor_engine.errors import RotorEngineError
 from rotor_engine.rotor import Linear, Rotor, Tabulated, linear_twist, tapered_chord
 
@@ -44,7 +44,27 @@ def atmosphere_out(air: atmosphere.AirState) -> AtmosphereOut:
 
 
 def airfoil(spec, airfoils: dict | None = None, path: str = "rotor.airfoil"):
-    """Engine airfoil from any airfoil input; file problems become 422s naming the field, line and column."""
+    """Engine airfoil from any airfoil input; file problems become 422s naming the field, line and column. Each
+    entry of the request's ``airfoils`` map is converted once, however many sections refer to it."""
+    return _airfoil(spec, _NamedAirfoils(airfoils), path)
+
+
+class _NamedAirfoils:
+    """The request's ``airfoils`` map, each entry converted on its first reference and kept for the others."""
+
+    def __init__(self, specs: dict | None):
+        self.specs = specs or {}
+        self.converted: dict[str, object] = {}
+
+    def get(self, name: str, path: str):
+        if name not in self.specs:
+            raise ProblemError.invalid_field(f"{path}.ref", f"no airfoil named {name!r} in the request's airfoils")
+        if name not in self.converted:  # an entry refers to no other: it is converted with an empty map
+            self.converted[name] = _airfoil(self.specs[name], _NamedAirfoils(None), f"airfoils.{name}")
+        return self.converted[name]
+
+
+def _airfoil(spec, named: _NamedAirfoils, path: str):
     if isinstance(spec, AirfoilSpec):
         stall = None if spec.stall_angle is None else math.radians(spec.stall_angle)
         return LinearAirfoil(
@@ -56,16 +76,14 @@ def airfoil(spec, airfoils: dict | None = None, path: str = "rotor.airfoil"):
             prandtl_glauert=spec.prandtl_glauert,
         )
     if isinstance(spec, RefAirfoil):
-        if not airfoils or spec.ref not in airfoils:
-            raise ProblemError.invalid_field(f"{path}.ref", f"no airfoil named {spec.ref!r} in the request's airfoils")
-        return airfoil(airfoils[spec.ref], None, f"airfoils.{spec.ref}")
+        return named.get(spec.ref, path)
     if isinstance(spec, SectionedAirfoilInput):
         xs = [s.x for s in spec.sections]
         if any(b <= a for a, b in zip(xs, xs[1:], strict=False)):
             raise ProblemError.invalid_field(f"{path}.sections", "sections must be in strictly increasing x")
         return SectionedAirfoil(
             tuple(
-                (s.x, airfoil(s.airfoil, airfoils, f"{path}.sections.{i}.airfoil")) for i, s in enumerate(spec.sections)
+                (s.x, _airfoil(s.airfoil, named, f"{path}.sections.{i}.airfoil")) for i, s in enumerate(spec.sections)
             )
         )
     return table_airfoil(spec, path)
@@ -76,23 +94,25 @@ def _join(path: str | None, key: str) -> str:
 
 
 def table_airfoil(spec, path: str | None):
-    """TableAirfoil from C81 text, XFOIL polars or the JSON table."""
+    """TableAirfoil from C81 text, XFOIL polars or the JSON table; a problem is a 422 naming the text it is in
+    (``c81``, ``xfoil.<i>`` or ``xfoil`` for the combination) or the table's part."""
+    if isinstance(spec, C81Airfoil) or getattr(spec, "c81", None):
+        return _read(_join(path, "c81"), c81.parse_c81, spec.c81)
+    if isinstance(spec, XfoilAirfoil) or getattr(spec, "xfoil", None):
+        polars = [_read(_join(path, f"xfoil.{i}"), xfoil.parse_xfoil_polar, text) for i, text in enumerate(spec.xfoil)]
+        return _read(_join(path, "xfoil"), xfoil.combine_xfoil_polars, polars)
     try:
-        if isinstance(spec, C81Airfoil) or getattr(spec, "c81", None):
-            return c81.parse_c81(spec.c81)
-        if isinstance(spec, XfoilAirfoil) or getattr(spec, "xfoil", None):
-            polars = []
-            for i, text in enumerate(spec.xfoil):
-                try:
-                    polars.append(xfoil.parse_xfoil_polar(text))
-                except AirfoilFileError as error:
-                    raise ProblemError.invalid_field(_join(path, f"xfoil.{i}"), error.message) from None
-            return xfoil.combine_xfoil_polars(polars)
         return TableAirfoil.from_dict(spec.table.model_dump(exclude_none=True))
-    except AirfoilFileError as error:
-        raise ProblemError.invalid_field(_join(path, "c81"), error.message) from None
     except RotorEngineError as error:
         where = _join(path, "table" + (f".{error.parameter}" if error.parameter else ""))
+        raise ProblemError.invalid_field(where, error.message) from None
+
+
+def _read(where: str, parse, source):
+    """``parse(source)``, its engine errors (a file's line and column, a table's refusal) a 422 naming ``where``."""
+    try:
+        return parse(source)
+    except RotorEngineError as error:
         raise ProblemError.invalid_field(where, error.message) from None
 
 

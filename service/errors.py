@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import codecs
+import json
 import logging
+import math
 from http import HTTPStatus
 from typing import Any
 
@@ -16,6 +19,12 @@ from rotor_engine.errors import ConvergenceError, NoSolutionError, OutsideValidi
 
 PROBLEM_JSON = "application/problem+json"
 logger = logging.getLogger("rotor_service")
+#: Most characters of an offending field's path (input: an unknown key) and of a reason (which may quote input) in a
+#: problem document, the rest cut ("…"); most offending fields listed, and most characters of the detail.
+MAX_ECHO = 200
+MAX_REASON = 1_000
+MAX_PROBLEMS = 20
+MAX_DETAIL = 4_000
 
 #: Engine argument names → the API field that carries them (when they differ).
 ENGINE_TO_API_FIELD = {
@@ -103,12 +112,68 @@ def problem_response(
         type=f"/problems/{slug}" if slug else "about:blank",
         title=title,
         status=status,
-        detail=detail,
-        instance=request.url.path,
-        errors=list(errors),
+        detail=_clip(detail, MAX_DETAIL),
+        instance=_clip(request.url.path, MAX_ECHO),
+        errors=_clipped(errors),
         request_id=getattr(request.state, "request_id", None),
     )
     return JSONResponse(body.model_dump(), status_code=status, media_type=PROBLEM_JSON, headers=headers)
+
+
+def _clip(text: str, limit: int) -> str:
+    """``text``, cut to ``limit`` characters (the last one "…"): a problem document never echoes its input whole."""
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
+def _clipped(problems) -> list[FieldProblem]:
+    """At most :data:`MAX_PROBLEMS` problems, their field and reason clipped."""
+    kept = problems[:MAX_PROBLEMS]
+    return [FieldProblem(field=_clip(p.field, MAX_ECHO), reason=_clip(p.reason, MAX_REASON)) for p in kept]
+
+
+#: Marks a JSON number no float can hold, in :func:`too_large_number`'s reading of a body.
+_TOO_LARGE = object()
+
+
+def _float_or_mark(text: str) -> float | object:
+    value = float(text)  # never raises: a number beyond the float range is inf
+    return _TOO_LARGE if math.isinf(value) else value
+
+
+def too_large_number(raw: bytes) -> str | None:
+    """The dotted path of the first number in a JSON body that is too large for a float, or None.
+
+    pydantic's JSON parser refuses an integer part of more than 4,300 digits (Python's integer-string limit) as
+    "number out of range", the same error as a syntax error; read with Python's parser, whose number hooks here
+    take every number as a float, the body tells which field holds it."""
+    try:
+        document = json.loads(raw.removeprefix(codecs.BOM_UTF8), parse_int=_float_or_mark, parse_float=_float_or_mark)
+    except (ValueError, RecursionError):
+        return None
+    pending: list[tuple[Any, tuple[str, ...]]] = [(document, ())]
+    while pending:  # depth first, in document order
+        node, path = pending.pop()
+        if node is _TOO_LARGE:
+            return ".".join(path) or "body"
+        children = node.items() if isinstance(node, dict) else enumerate(node) if isinstance(node, list) else ()
+        pending += reversed([(value, (*path, str(key))) for key, value in children])
+    return None
+
+
+#: pydantic's message for a JSON number its parser cannot hold (see :func:`too_large_number`).
+_NUMBER_OUT_OF_RANGE = "number out of range"
+
+
+async def _number_too_large(request: Request, problems: list[FieldProblem]) -> list[FieldProblem] | None:
+    """The problems of a body refused as invalid JSON for holding a number too large for a float, as a 422 on
+    that field (None for other invalid JSON). The body is the one the route read (Starlette keeps it)."""
+    if not any(_NUMBER_OUT_OF_RANGE in p.reason for p in problems if p.field == "body"):
+        return None
+    field = too_large_number(await request.body())
+    if field is None:
+        return None
+    reason = "number too large: beyond the range of a float"
+    return [p for p in problems if p.field != "body"] + [FieldProblem(field=field, reason=reason)]
 
 
 def _field_path(loc: tuple) -> str:
@@ -144,6 +209,8 @@ def _validation_problems(exc: RequestValidationError) -> tuple[int, list[FieldPr
             continue
         seen.add(field)
         problems.append(FieldProblem(field=field, reason=str(error.get("msg", "invalid value"))))
+        if len(problems) == MAX_PROBLEMS:
+            break
     return status, problems
 
 
@@ -160,6 +227,9 @@ def install_handlers(app: FastAPI) -> None:
     @app.exception_handler(RequestValidationError)
     async def on_validation(request: Request, exc: RequestValidationError):
         status, problems = _validation_problems(exc)
+        if status == 400 and (too_large := await _number_too_large(request, problems)) is not None:
+            status, problems = 422, too_large
+        problems = _clipped(problems)
         title = "Malformed JSON body" if status == 400 else "Invalid request"
         detail = "; ".join(f"{p.field}: {p.reason}" for p in problems)
         return problem_response(request, status, title, detail, slug="invalid-request", errors=problems)

@@ -4,6 +4,7 @@ factory warms it at start-up)."""
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 from functools import cache, lru_cache
@@ -17,10 +18,25 @@ from pydantic_core import PydanticCustomError
 UnitSystem = Literal["si", "us"]
 UNITS_QUERY_DESCRIPTION = (
     "Unit system of the dimensional outputs: si (default), or us: ft, lbf, slug/ft**3, hp, "
-    "ft/s, and ft/min for climb and descent rates. The response's units map names each."
+    "ft/s (kt for airspeeds), and ft/min for climb and descent rates. The response's units map names each."
 )
-_QUANTITY = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
+#: The number that starts a quantity string; the unit expression after it follows :data:`UNIT_GRAMMAR`.
+_QUANTITY = re.compile(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)")
 MAX_QUANTITY_LENGTH = 64
+#: Largest exponent magnitude a unit name may carry (``m**4``, ``s^-2``).
+MAX_UNIT_EXPONENT = 4
+UNIT_GRAMMAR = (
+    "unit names of pint's registry (letters and _, an optional SI prefix) joined by *, /, · or a blank, each with at "
+    f"most one integer exponent (**, ^ or a superscript) from -{MAX_UNIT_EXPONENT} to {MAX_UNIT_EXPONENT}; one level "
+    "of parentheses (a group's exponent only when its units have none); 1/ in front"
+)
+#: Unicode spellings pint reads, written out before the grammar's pass: superscript exponents (m², s⁻¹) and the
+#: middle dots (kg·m).
+_SUPERSCRIPT = re.compile("(⁻?)([⁰¹²³⁴⁵⁶⁷⁸⁹]+)")
+_TO_ASCII = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹·⋅", "0123456789**")
+_UNIT_TOKEN = re.compile(
+    r"\s*(?:(?P<name>[^\W\d]+)|(?P<power>\*\*|\^)|(?P<operator>[*/()])|(?P<integer>[-+]?\d+)|(?P<other>\S))"
+)
 
 #: US customary unit for each SI unit of an answer field (a field's ``Output.us_unit`` overrides it: climb and
 #: descent rates go to ft/min, as pilots read them).
@@ -86,55 +102,233 @@ def factor(source: str, target: str) -> float:
 def to_unit(value: Any, unit: str) -> Any:
     """A number is taken to be in ``unit``; a string like ``"26.8 ft"`` is parsed and converted to it.
 
-    Raises ``PydanticCustomError`` naming the expected dimension when the string's unit does not fit.
+    Raises ``PydanticCustomError`` (a 422 naming the field) for a string that is too long, breaks
+    :data:`UNIT_GRAMMAR`, names an unknown or an offset unit (degC: see :func:`absolute_temperature`), has the
+    wrong dimension, or whose conversion leaves the float range.
     """
     if not isinstance(value, str):
         return value
+    magnitude, text = _split_quantity(value, "expected a number or a string like '26.8 ft', got '{value}'")
+    scale = _input_scale(text, unit)
+    if isinstance(scale, _Refusal):
+        raise scale.error()
+    return _in_range(magnitude * scale, magnitude, text)
+
+
+def absolute_temperature(value: Any) -> Any:
+    """A temperature [K]: a number in K, or a string like ``"15 degC"`` (an offset unit standing alone)."""
+    if not isinstance(value, str):
+        return value
+    magnitude, text = _split_quantity(value, "expected a number in K or a string like '15 degC'")
+    units = _units_or_error(text or "K")
+    if units.offset is not None and not units.alone:
+        raise PydanticCustomError(
+            "quantity_offset", "an offset unit ({unit}) stands alone, as in '15 degC'", {"unit": units.offset}
+        )
+    try:
+        kelvin = float(registry().Quantity(magnitude, units.units).to("K").magnitude)
+    except pint.errors.DimensionalityError:
+        raise PydanticCustomError("quantity_dimension", "'{value}' is not a temperature", {"value": value}) from None
+    except (ArithmeticError, ValueError):
+        raise _out_of_range(text).error() from None
+    return kelvin  # an offset, never an underflow; an infinity is refused as a non-finite number
+
+
+def _split_quantity(value: str, syntax_message: str) -> tuple[float, str]:
+    """(number, unit text) of a quantity string, its length checked first (nothing below scans more)."""
     if len(value) > MAX_QUANTITY_LENGTH:
         raise PydanticCustomError(
             "quantity_length", "a quantity string is at most {n} characters", {"n": MAX_QUANTITY_LENGTH}
         )
     match = _QUANTITY.match(value)
     if match is None:
-        raise PydanticCustomError(
-            "quantity_syntax", "expected a number or a string like '26.8 ft', got '{value}'", {"value": value}
+        raise PydanticCustomError("quantity_syntax", syntax_message, {"value": value})
+    return float(match.group(1)), value[match.end():].strip()
+
+
+def _in_range(result: float, magnitude: float, text: str) -> float:
+    """``result``, unless the conversion overflowed or underflowed a non-zero number to zero."""
+    if (math.isfinite(magnitude) and not math.isfinite(result)) or (magnitude != 0.0 and result == 0.0):
+        raise _out_of_range(text).error()
+    return result
+
+
+@dataclass(frozen=True)
+class _Refusal:
+    """Why a unit text is refused; cached, and raised afresh each time as a ``PydanticCustomError``."""
+
+    kind: str
+    message: str
+    context: tuple[tuple[str, str], ...]
+
+    def error(self) -> PydanticCustomError:
+        return PydanticCustomError(self.kind, self.message, dict(self.context))
+
+
+@dataclass(frozen=True)
+class _InputUnits:
+    """A unit text as read: pint's unit, the offset unit it names (degC, degF), if any, and whether that unit
+    stands alone (``"15 degC"``, the one place an offset unit means something)."""
+
+    units: pint.Unit
+    offset: str | None
+    alone: bool
+
+
+@lru_cache(maxsize=1024)
+def _input_scale(text: str, unit: str) -> float | _Refusal:
+    """Multiplier from the unit text of an input to ``unit`` (exactly what pint's conversion multiplies by), or
+    why the text is refused; refusals are cached as well."""
+    units = _input_units(text)
+    if isinstance(units, _Refusal):
+        return units
+    if units.offset is not None:
+        if unit == "K":
+            return _Refusal("quantity_offset", "a temperature difference needs delta_degC, delta_degF or K", ())
+        return _Refusal(
+            "quantity_offset",
+            "offset unit {unit} is taken only for an absolute temperature (as '15 degC')",
+            (("unit", units.offset),),
         )
-    magnitude, text = float(match.group(1)), match.group(2) or "dimensionless"
-    units = _units_or_error(text)
-    quantity = registry().Quantity(magnitude, units)
-    if not quantity._ok_for_muldiv() and unit == "K":
-        raise PydanticCustomError("quantity_offset", "a temperature difference needs delta_degC, delta_degF or K")
     try:
-        return float(quantity.to(_parse_units(unit)).magnitude)
+        return float(registry().Quantity(1.0, units.units).to(_parse_units(unit)).magnitude)
     except pint.errors.DimensionalityError:
         expected = str(registry().Quantity(1.0, _parse_units(unit)).dimensionality)
-        raise PydanticCustomError(
+        return _Refusal(
             "quantity_dimension",
             "'{text}' is not a unit of {expected} (expected {unit})",
-            {"text": text, "expected": expected, "unit": unit},
-        ) from None
+            (("text", text or "dimensionless"), ("expected", expected), ("unit", unit)),
+        )
+    except (ArithmeticError, ValueError):  # the scale overflows, or underflows in a division
+        return _out_of_range(text)
 
 
-def _units_or_error(text: str) -> pint.Unit:
-    """Parse a unit expression; anything pint cannot read (any exception of its parser) is a 422."""
+def _out_of_range(text: str) -> _Refusal:
+    return _Refusal("quantity_range", "converting '{text}' leaves the range of a float", (("text", text),))
+
+
+def _units_or_error(text: str) -> _InputUnits:
+    """The units of an input's unit text; a 422 when it breaks the grammar or pint cannot read it."""
+    units = _input_units(text)
+    if isinstance(units, _Refusal):
+        raise units.error()
+    return units
+
+
+@lru_cache(maxsize=1024)
+def _input_units(text: str) -> _InputUnits | _Refusal:
+    """Read a unit text: :data:`UNIT_GRAMMAR` checked in one pass before pint sees it (no number but 1/, no
+    evaluation), every name looked up in the registry, then pint parses the checked expression."""
     try:
-        return _parse_units(text)
-    except Exception:  # noqa: BLE001 - pint's tokenizer raises several unrelated types on garbage
-        raise PydanticCustomError("quantity_unit", "unknown unit '{text}'", {"text": text}) from None
-
-
-def absolute_temperature(value: Any) -> Any:
-    """A temperature [K]: a number in K, or a string like ``"15 degC"`` (offset units allowed here)."""
-    if not isinstance(value, str):
-        return value
-    match = _QUANTITY.match(value)
-    if match is None or len(value) > MAX_QUANTITY_LENGTH:
-        raise PydanticCustomError("quantity_syntax", "expected a number in K or a string like '15 degC'")
-    units = _units_or_error(match.group(2) or "K")
+        grammar = _UnitGrammar(text)
+        expression = grammar.expression()
+    except _GrammarError as error:
+        why = (("text", text), ("why", str(error)))
+        return _Refusal("unit_syntax", "'{text}' is not a unit expression: {why}", why)
+    unknown = next((name for name in grammar.names if not registry().parse_unit_name(name)), None)
+    if unknown is not None:
+        return _Refusal("quantity_unit", "unknown unit '{text}'", (("text", unknown),))
     try:
-        return float(registry().Quantity(float(match.group(1)), units).to("K").magnitude)
-    except pint.errors.DimensionalityError:
-        raise PydanticCustomError("quantity_dimension", "'{value}' is not a temperature", {"value": value}) from None
+        units = registry().parse_units(expression)
+    except Exception:  # noqa: BLE001 - pint's parser raises several unrelated types
+        return _Refusal("quantity_unit", "unknown unit '{text}'", (("text", text),))
+    offset = next((name for name in grammar.names if _is_offset(name)), None)
+    return _InputUnits(units, offset, alone=expression == offset)
+
+
+@lru_cache(maxsize=256)
+def _is_offset(name: str) -> bool:
+    """True for a unit whose zero is not the zero of its base unit (degC, degF; a logarithmic unit, dB)."""
+    try:
+        return registry().Quantity(0.0, registry().parse_units(name)).to_base_units().magnitude != 0.0
+    except Exception:  # noqa: BLE001 - a unit pint cannot take to base units is no plain multiple either
+        return True
+
+
+class _GrammarError(ValueError):
+    """What :class:`_UnitGrammar` refuses in a unit text."""
+
+
+class _UnitGrammar:
+    """One pass over a unit text's tokens, O(length), by :data:`UNIT_GRAMMAR`::
+
+        expression := ["1" "/"] term (join term)*        join := "*" | "/" | a blank
+        term       := unit | "(" unit (join unit)* ")" [exponent]   (no exponent when a unit inside has one)
+        unit       := name [exponent]                    exponent := ("**" | "^") integer, |integer| <= 4
+
+    :meth:`expression` gives the canonical text pint reads (``^`` and superscripts as ``**``, a blank and a
+    middle dot as ``*``); :attr:`names` the unit names in it."""
+
+    def __init__(self, text: str):
+        ascii_text = _SUPERSCRIPT.sub(lambda m: f"**{'-' if m[1] else ''}{m[2]}", text).translate(_TO_ASCII)
+        self.tokens = [(m.lastgroup, m.group(m.lastgroup)) for m in _UNIT_TOKEN.finditer(ascii_text)]
+        self.position = 0
+        self.out: list[str] = []
+        self.names: list[str] = []
+
+    def expression(self) -> str:
+        if not self.tokens:
+            return ""  # a bare number: dimensionless
+        if self.tokens[:2] == [("integer", "1"), ("operator", "/")]:
+            self.out.append("1")
+            self.position = 1
+        else:
+            self._term()
+        self._joined(self._term, "")
+        return "".join(self.out)
+
+    def _peek(self) -> tuple[str, str]:
+        return self.tokens[self.position] if self.position < len(self.tokens) else ("end", "")
+
+    def _take(self) -> tuple[str, str]:
+        token = self._peek()
+        self.position += 1
+        return token
+
+    def _joined(self, item, closing: str) -> bool:
+        """Items joined up to ``closing`` ("" the end, ")" a group's); True when one had an exponent."""
+        powered = False
+        while (token := self._peek())[1] != closing:
+            kind, text = token
+            if text in ("*", "/"):
+                self.out.append(self._take()[1])
+            elif kind == "name" or text == "(":
+                self.out.append("*")  # a blank between units multiplies, as pint reads it
+            else:
+                raise _GrammarError("a parenthesis is not closed" if kind == "end" else f"unexpected {text!r}")
+            powered |= item()
+        return powered
+
+    def _term(self) -> bool:
+        if self._peek()[1] != "(":
+            return self._unit()
+        self.out.append(self._take()[1])
+        powered = self._unit() | self._joined(self._unit, ")")
+        self.out.append(self._take()[1])
+        if powered and self._peek()[0] == "power":
+            raise _GrammarError("one exponent per unit name: the group's units have theirs")
+        return self._exponent()
+
+    def _unit(self) -> bool:
+        kind, text = self._take()
+        if kind != "name":
+            found = "parentheses nest" if text == "(" else f"found {text!r}" if text else "the text ends"
+            raise _GrammarError(f"a unit name expected: {found}")
+        self.out.append(text)
+        self.names.append(text)
+        return self._exponent()
+
+    def _exponent(self) -> bool:
+        if self._peek()[0] != "power":
+            return False
+        self._take()
+        kind, text = self._take()
+        if kind != "integer" or abs(int(text)) > MAX_UNIT_EXPONENT:
+            raise _GrammarError(f"an exponent is an integer from -{MAX_UNIT_EXPONENT} to {MAX_UNIT_EXPONENT}")
+        self.out.append(f"**{int(text)}")
+        if self._peek()[0] == "power":
+            raise _GrammarError("one exponent per unit name")
+        return True
 
 
 def units_map(model: Any, prefix: str = "") -> dict[str, str]:

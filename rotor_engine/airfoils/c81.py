@@ -17,6 +17,11 @@ far likelier a stray line than a row at α = 0 with all-zero data); numbers are 
 decimal point; a Fortran ``D`` exponent is accepted). Mach numbers and angles must increase strictly. Lines may end in
 LF, CRLF or CR.
 
+What the reader accepts beyond the layout (the limits of :mod:`rotor_engine.airfoils.models`): at most
+``MAX_TABLE_MACH`` Mach numbers and ``MAX_TABLE_ANGLES`` angles per table (header counts beyond are refused
+before any table is read), angles within ±``MAX_TABLE_ANGLE`` deg, C_d >= 0 and every coefficient of magnitude at
+most ``MAX_TABLE_COEFFICIENT``.
+
 Free-format variant: the same sequence (header, then per table a Mach list and one row per angle)
 with the numbers separated by blanks at any columns. Its header is the name followed by six integers
 (the name is everything before them); each Mach list and each row starts on a new line and may
@@ -40,7 +45,15 @@ from typing import Literal
 
 import numpy as np
 
-from rotor_engine.airfoils.models import AirfoilFileError, AirfoilTable, TableAirfoil
+from rotor_engine.airfoils.models import (
+    MAX_TABLE_ANGLES,
+    MAX_TABLE_MACH,
+    AirfoilFileError,
+    AirfoilTable,
+    TableAirfoil,
+    angle_problem,
+    row_problem,
+)
 from rotor_engine.errors import OutsideValidityError, RotorEngineError
 
 #: Width of a C81 number field [characters].
@@ -91,6 +104,19 @@ class _Value:
     value: float
     line: int
     column: int
+
+
+def _count(text: str, k: int, column: int) -> _Value:
+    """Header count ``k`` (0-based: Mach numbers, angles, Mach numbers, ...), within the readers' table sizes
+    (:data:`~rotor_engine.airfoils.models.MAX_TABLE_MACH`, :data:`~rotor_engine.airfoils.models.MAX_TABLE_ANGLES`),
+    refused before it is converted (an integer of thousands of digits is itself an error)."""
+    limit, what = (MAX_TABLE_MACH, "Mach numbers") if k % 2 == 0 else (MAX_TABLE_ANGLES, "angles of attack")
+    digits = text.strip().lstrip("0") or "0"
+    if len(digits) > len(str(limit)) or int(digits) > limit:
+        shown = digits if len(digits) <= 12 else f"a number of {len(digits)} digits"
+        raise AirfoilFileError(f"header count {k + 1} of 6: a table has at most {limit} {what}, not {shown}",
+                               line=1, column=column)
+    return _Value(int(digits), 1, column)
 
 
 # --- layout detection -------------------------------------------------------------------------------
@@ -153,7 +179,7 @@ class _FixedReader(_Reader):
                 raise AirfoilFileError(
                     f"header count {k + 1} of 6 (columns {start + 1}–{start + 2}) must be a 2-digit integer, "
                     f"found {text!r}", line=1, column=start + 1)
-            counts.append(_Value(int(text), 1, start + 1))
+            counts.append(_count(text, k, start + 1))
         rest = line[NAME_WIDTH + 12:]
         if rest.strip():
             raise AirfoilFileError("unexpected text after the six counts of the header", line=1,
@@ -214,11 +240,11 @@ class _FreeReader(_Reader):
         if len(tokens) < 6:
             raise AirfoilFileError("the header needs the name and six counts", line=1, column=len(line) + 1)
         counts = []
-        for token in tokens[-6:]:
+        for k, token in enumerate(tokens[-6:]):
             if not _COUNT.fullmatch(token.group()):
                 raise AirfoilFileError(f"header count {token.group()!r} must be a non-negative integer",
                                        line=1, column=token.start() + 1)
-            counts.append(_Value(int(token.group()), 1, token.start() + 1))
+            counts.append(_count(token.group(), k, token.start() + 1))
         return line[:tokens[-6].start()].strip(), counts
 
     def _numbers(self, count: int, context: str, what: str) -> list[_Value]:
@@ -253,6 +279,11 @@ def _increasing(values: list[_Value], what: str) -> None:
                                    line=after.line, column=after.column)
 
 
+def _check(value: _Value, problem: str | None) -> None:
+    if problem is not None:
+        raise AirfoilFileError(problem, line=value.line, column=value.column)
+
+
 def _read_table(reader: _Reader, n_mach: _Value, n_alpha: _Value, key: str, symbol: str) -> AirfoilTable:
     context = f"the {symbol} table"
     if n_mach.value < 1:
@@ -267,8 +298,12 @@ def _read_table(reader: _Reader, n_mach: _Value, n_alpha: _Value, key: str, symb
     alphas, rows = [], []
     for _ in range(n_alpha.value):
         alpha, values = reader.row(n_mach.value, context)
+        _check(alpha, angle_problem(alpha.value))
+        row = tuple(v.value for v in values)
+        if (refused := row_problem(key, row)) is not None:
+            _check(values[refused[0]], refused[1])
         alphas.append(alpha)
-        rows.append(tuple(v.value for v in values))
+        rows.append(row)
     _increasing(alphas, f"angles of attack of {context}")
     return AirfoilTable(tuple(m.value for m in mach), tuple(a.value for a in alphas), tuple(rows), key)
 
@@ -294,7 +329,8 @@ def parse_c81(text: str, layout: Literal["auto", "fixed", "free"] = "auto") -> T
     AirfoilFileError
         Anything that does not fit the layout, with its line and column: bad counts or numbers,
         text past the expected fields, Mach numbers or angles not strictly increasing, the text ending
-        inside a table, non-blank text after the moment table.
+        inside a table, non-blank text after the moment table; a count, angle or coefficient beyond the
+        reader's limits (module docstring).
     RotorEngineError
         ``text`` not a string or an unknown layout.
     """

@@ -44,6 +44,21 @@ LIFT_SLOPE_FIT_HALF_WIDTH = float(np.radians(5.0))
 STALL_SEARCH_RANGE = float(np.radians(30.0))
 #: Reference station at which a sectioned blade reports its single lift-curve slope [-] (the collective's).
 REFERENCE_STATION = 0.75
+#: Closest two tabulated angles of attack may be [deg]: closer, a lift-curve fit through them is singular.
+MIN_ANGLE_STEP = 1e-6
+
+# What the table readers (C81, XFOIL) and the service's JSON tables accept; a TableAirfoil built in code may hold
+# any finite table.
+#: Most angles of attack and Mach numbers in one coefficient table.
+MAX_TABLE_ANGLES = 400
+MAX_TABLE_MACH = 99
+#: Tabulated angles of attack lie within ±180 deg [deg].
+MAX_TABLE_ANGLE = 180.0
+#: Largest magnitude of a tabulated C_l, C_d or C_m [-] (a flat plate across the flow has C_d = 2).
+MAX_TABLE_COEFFICIENT = 5.0
+#: Why negative profile drag is refused, in the words the linear model's check uses too.
+NONNEGATIVE_DRAG = "must give C_d0 >= 0 at every angle"
+_SYMBOLS = {"lift": "C_l", "drag": "C_d", "moment": "C_m"}
 
 
 class AirfoilFileError(RotorEngineError):
@@ -260,6 +275,35 @@ class LinearAirfoil:
 # --- Tables -----------------------------------------------------------------------------------------
 
 
+def coefficient_problem(kind: str, value: float) -> str | None:
+    """Why a tabulated coefficient is refused (``kind`` "lift", "drag" or "moment"), or None: not finite, drag
+    below zero, a magnitude above :data:`MAX_TABLE_COEFFICIENT`."""
+    symbol = _SYMBOLS[kind]
+    if not np.isfinite(value):
+        return f"{symbol} = {value:g} is not finite"
+    if kind == "drag" and value < 0.0:
+        return f"the drag table {NONNEGATIVE_DRAG} (C_d = {value:g})"
+    if abs(value) > MAX_TABLE_COEFFICIENT:
+        return f"|{symbol}| must be at most {MAX_TABLE_COEFFICIENT:g} ({symbol} = {value:g})"
+    return None
+
+
+def row_problem(kind: str, row: Sequence[float]) -> tuple[int, str] | None:
+    """The first coefficient in a non-empty row of finite ``kind`` values that :func:`coefficient_problem`
+    refuses, as (index, reason), or None; a row within the bounds costs one min and one max."""
+    low = 0.0 if kind == "drag" else -MAX_TABLE_COEFFICIENT
+    if low <= min(row) and max(row) <= MAX_TABLE_COEFFICIENT:
+        return None
+    return next((j, problem) for j, value in enumerate(row) if (problem := coefficient_problem(kind, value)))
+
+
+def angle_problem(alpha: float) -> str | None:
+    """Why a tabulated angle of attack [deg] is refused, or None: not finite, beyond ±:data:`MAX_TABLE_ANGLE`."""
+    if not np.isfinite(alpha) or abs(alpha) > MAX_TABLE_ANGLE:
+        return f"an angle of attack lies within ±{MAX_TABLE_ANGLE:g} deg, not {alpha:g}"
+    return None
+
+
 def _strictly_increasing_finite(values: np.ndarray, name: str, minimum_size: int) -> None:
     if values.ndim != 1 or values.size < minimum_size:
         raise OutsideValidityError(f"{name} needs at least {minimum_size} point(s)", parameter=name)
@@ -297,8 +341,9 @@ class AirfoilTable:
     Raises
     ------
     OutsideValidityError
-        Grids too small, not strictly increasing, not finite, a negative Mach number, or values of the
-        wrong shape or not finite (``parameter`` names the part, e.g. "lift.mach").
+        Grids too small, not strictly increasing, not finite, angles closer than :data:`MIN_ANGLE_STEP`, a
+        negative Mach number, or values of the wrong shape or not finite (``parameter`` names the part, e.g.
+        "lift.mach").
     """
 
     mach: tuple[float, ...]
@@ -320,6 +365,12 @@ class AirfoilTable:
         if mach[0] < 0.0:
             raise OutsideValidityError(f"{prefix}.mach must be >= 0", parameter=f"{prefix}.mach")
         _strictly_increasing_finite(alpha, f"{prefix}.alpha", 2)
+        close = np.flatnonzero(np.diff(alpha) < MIN_ANGLE_STEP)
+        if close.size:
+            i = int(close[0]) + 1
+            raise OutsideValidityError(
+                f"{prefix}.alpha: angles of attack lie at least {MIN_ANGLE_STEP:g} deg apart: index {i} "
+                f"({alpha[i]:g}) follows {alpha[i - 1]:g}", parameter=f"{prefix}.alpha")
         if values.shape != (alpha.size, mach.size):
             raise OutsideValidityError(
                 f"{prefix}.values must have one row per angle ({alpha.size}) and one column per Mach number "

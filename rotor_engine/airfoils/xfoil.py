@@ -26,17 +26,30 @@ lines are skipped. Data lines are split on blanks (XFOIL's formats leave a blank
 must have one number per header name. Points are sorted by angle; a repeated angle with identical numbers
 is dropped, one with different numbers is an error. Every error names its line and column through
 :class:`~rotor_engine.airfoil.AirfoilFileError`.
+
+What the reader accepts beyond the layout (the limits of :mod:`rotor_engine.airfoils.models`): finite numbers
+throughout (the Reynolds number too), at most ``MAX_TABLE_ANGLES`` data lines per polar and angles in the
+combined table, angles within ±``MAX_TABLE_ANGLE`` deg, C_d >= 0 and C_l, C_d, C_m of magnitude at most
+``MAX_TABLE_COEFFICIENT``.
 """
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-from rotor_engine.airfoils.models import AirfoilFileError, AirfoilTable, TableAirfoil
+from rotor_engine.airfoils.models import (
+    MAX_TABLE_ANGLES,
+    AirfoilFileError,
+    AirfoilTable,
+    TableAirfoil,
+    angle_problem,
+    coefficient_problem,
+)
 from rotor_engine.errors import OutsideValidityError, RotorEngineError
 
 _NUMBER_TEXT = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
@@ -133,7 +146,13 @@ def _value_after(pattern: re.Pattern, line: str, number: int, what: str) -> floa
     if value is None:
         raise AirfoilFileError(f"{what}: no number after {found.group().strip()!r}", line=number,
                                column=found.end() + 1)
-    return float(value.group())
+    return _finite(float(value.group()), what, number, found.end() + 1)
+
+
+def _finite(value: float, what: str, line: int, column: int) -> float:
+    if not np.isfinite(value):
+        raise AirfoilFileError(f"{what}: {value:g} is beyond the range of a float", line=line, column=column)
+    return value
 
 
 def _reynolds(line: str, number: int) -> float | None:
@@ -144,7 +163,15 @@ def _reynolds(line: str, number: int) -> float | None:
     if value is None:
         raise AirfoilFileError("Reynolds number: no number after 'Re ='", line=number, column=found.end() + 1)
     mantissa, exponent = float(value.group(1)), value.group(2)
-    return mantissa * 10.0 ** int(exponent) if exponent is not None else mantissa  # "1.000 e 6" = 1e6
+    reynolds = mantissa * float(f"1e{exponent}") if exponent is not None else mantissa  # "1.000 e 6" = 1e6
+    return _finite(reynolds, "Reynolds number", number, found.end() + 1)  # float() of any exponent never raises
+
+
+#: The checks of a polar's columns (header name, lower case) beyond finiteness.
+_CHECKS = {
+    "alpha": angle_problem,
+    **{XFOIL_COLUMNS[key].lower(): functools.partial(coefficient_problem, key) for key in ("lift", "drag", "moment")},
+}
 
 
 def parse_xfoil_polar(text: str) -> XfoilPolar:
@@ -166,7 +193,8 @@ def parse_xfoil_polar(text: str) -> XfoilPolar:
         With line and column: no Mach line before the column header, a Mach number that varies along the
         polar or is negative, missing or repeated required columns, a data line with a wrong number of
         values or a non-number (XFOIL writes ``********`` for an overflow), a repeated angle with
-        different values, fewer than two points, or no column header at all.
+        different values, fewer than two points, or no column header at all; a number, angle or
+        coefficient beyond the reader's limits, or too many data lines (module docstring).
     """
     lines = _split_lines(text)
     name, mach, reynolds, ncrit, header_at = "", None, None, None, None
@@ -222,12 +250,20 @@ def parse_xfoil_polar(text: str) -> XfoilPolar:
             where = tokens[len(names)].start() + 1 if len(tokens) > len(names) else len(line) + 1
             raise AirfoilFileError(f"{len(tokens)} values on a data line, the header names {len(names)}",
                                    line=number, column=where)
+        if len(rows) == MAX_TABLE_ANGLES:
+            raise AirfoilFileError(f"a polar has at most {MAX_TABLE_ANGLES} data lines", line=number,
+                                   column=tokens[0].start() + 1)
         values = []
         for token, column_name in zip(tokens, names, strict=True):
             if not _NUMBER.fullmatch(token.group()):
                 raise AirfoilFileError(f"{column_name}: {token.group()!r} is not a number", line=number,
                                        column=token.start() + 1)
-            values.append(float(token.group()))
+            value = _finite(float(token.group()), column_name, number, token.start() + 1)
+            check = _CHECKS.get(column_name.lower())
+            problem = None if check is None else check(value)
+            if problem is not None:
+                raise AirfoilFileError(problem, line=number, column=token.start() + 1)
+            values.append(value)
         rows.append((number, tokens[seen["alpha"]].start() + 1, tuple(values)))
     if len(rows) < 2:
         raise AirfoilFileError(f"the polar has {len(rows)} data line(s); a table needs at least 2 angles",
@@ -277,7 +313,8 @@ def combine_xfoil_polars(polars: Sequence[XfoilPolar], name: str | None = None) 
     Raises
     ------
     OutsideValidityError
-        No polars, two at the same Mach number, or angle ranges that share fewer than two angles.
+        No polars, two at the same Mach number, angle ranges that share fewer than two angles, or more
+        than ``MAX_TABLE_ANGLES`` angles in the combined grid.
     """
     polars = list(polars)
     if not polars or not all(isinstance(p, XfoilPolar) for p in polars):
@@ -295,6 +332,9 @@ def combine_xfoil_polars(polars: Sequence[XfoilPolar], name: str | None = None) 
         raise OutsideValidityError(
             f"the polars' angle ranges overlap in fewer than two angles ([{low:g}, {high:g}] deg)",
             parameter="polars")
+    if grid.size > MAX_TABLE_ANGLES:
+        raise OutsideValidityError(
+            f"the polars' angles make a table of {grid.size} angles; at most {MAX_TABLE_ANGLES}", parameter="polars")
 
     def table(attribute, key):
         columns = [np.interp(grid, p.alpha_degrees, getattr(p, attribute)) for p in polars]

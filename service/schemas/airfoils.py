@@ -6,14 +6,25 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import Discriminator, Field, Tag, model_validator
+from pydantic import Discriminator, Field, Tag, ValidationInfo, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
-from rotor_engine.airfoils.models import NOTES_DRAG_COEFFICIENTS, NOTES_LIFT_CURVE_SLOPE
+from rotor_engine.airfoils.models import (
+    MAX_TABLE_ANGLE,
+    MAX_TABLE_ANGLES,
+    MAX_TABLE_COEFFICIENT,
+    MAX_TABLE_MACH,
+    NONNEGATIVE_DRAG,
+    NOTES_DRAG_COEFFICIENTS,
+    NOTES_LIFT_CURVE_SLOPE,
+    row_problem,
+)
 
 from .base import ApiModel, ResponseModel, quantity
 
 MAX_FILE_CHARACTERS = 400_000
+#: Most entries in a request's ``airfoils`` map (each may hold a whole table file).
+MAX_NAMED_AIRFOILS = 64
 
 
 class AirfoilSpec(ApiModel):
@@ -44,7 +55,7 @@ class AirfoilSpec(ApiModel):
         d0, d1, d2 = self.drag_coefficients
         minimum = d0 - d1**2 / (4 * d2) if d2 > 0 else (d0 if d1 == 0 else -1.0)
         if d2 < 0 or minimum < 0:
-            raise PydanticCustomError("drag_polynomial", "drag polynomial must give C_d0 >= 0 at every angle")
+            raise PydanticCustomError("drag_polynomial", f"drag polynomial {NONNEGATIVE_DRAG}")
         return self
 
 
@@ -65,9 +76,16 @@ class XfoilAirfoil(ApiModel):
 class CoefficientTable(ApiModel):
     """One coefficient over an (alpha, Mach) grid: values[i][j] at alpha[i], mach[j]."""
 
-    mach: list[float] = Field(min_length=1, max_length=99, description="Mach numbers, increasing [-].")
-    alpha: list[float] = Field(min_length=2, max_length=400, description="Angles of attack, increasing [deg].")
-    values: list[list[float]] = Field(min_length=2, max_length=400, description="Coefficient values [-].")
+    mach: list[float] = Field(min_length=1, max_length=MAX_TABLE_MACH, description="Mach numbers, increasing [-].")
+    alpha: list[Annotated[float, Field(ge=-MAX_TABLE_ANGLE, le=MAX_TABLE_ANGLE)]] = Field(
+        min_length=2, max_length=MAX_TABLE_ANGLES, description="Angles of attack, increasing [deg]."
+    )
+    values: list[Annotated[list[float], Field(max_length=MAX_TABLE_MACH)]] = Field(
+        min_length=2,
+        max_length=MAX_TABLE_ANGLES,
+        description=f"Coefficient values, one row per angle and one value per Mach number, of magnitude at most "
+        f"{MAX_TABLE_COEFFICIENT:g} (C_d >= 0) [-].",
+    )
 
 
 class AirfoilTableData(ApiModel):
@@ -77,6 +95,18 @@ class AirfoilTableData(ApiModel):
     lift: CoefficientTable = Field(description="Lift coefficient table.")
     drag: CoefficientTable = Field(description="Drag coefficient table.")
     moment: CoefficientTable | None = Field(None, description="Pitching-moment coefficient table.")
+
+    @field_validator("lift", "drag", "moment")
+    @classmethod
+    def _physical(cls, table: CoefficientTable | None, info: ValidationInfo) -> CoefficientTable | None:
+        """Refuse the first coefficient a table file could not hold either (C_d < 0, |C| > the bound), by row."""
+        for i, row in enumerate(table.values if table is not None else ()):
+            if row and (refused := row_problem(info.field_name, row)) is not None:
+                j, problem = refused
+                raise PydanticCustomError(
+                    "table_coefficient", "values[{i}][{j}]: {problem}", {"i": i, "j": j, "problem": problem}
+                )
+        return table
 
 
 class TableAirfoilInput(ApiModel):
@@ -135,7 +165,10 @@ AirfoilInput = Annotated[
     | Annotated[SectionedAirfoilInput, Tag("sections")],
     Discriminator(_kind),
 ]
-NamedAirfoils = dict[Annotated[str, Field(min_length=1, max_length=64)], SectionAirfoil]
+NamedAirfoils = Annotated[
+    dict[Annotated[str, Field(min_length=1, max_length=64)], SectionAirfoil],
+    Field(max_length=MAX_NAMED_AIRFOILS),
+]
 
 
 class AirfoilParseRequest(ApiModel):

@@ -42,8 +42,14 @@ Collective = sweep(
     example="0.1 rad",
 )
 OptionalThrust = sweep(THRUST, ge=0.01, le=1e7, optional=True, unit="N", example="16000 lbf")
+#: Smallest thrust coefficient accepted [-]: below it the trim stops at its absolute resolution (about 1e-19) and
+#: the induced-power factor, C_Pi/(C_T λ_i), grows without bound (5e-324 gave 7.8e23, "converged").
+MIN_THRUST_COEFFICIENT = 1e-12
 ThrustCoefficient = sweep(
-    "Thrust coefficient C_T = T/(ρA(ΩR)²) [-]; a number or a list (sweep).", gt=0, le=0.1, optional=True
+    "Thrust coefficient C_T = T/(ρA(ΩR)²) [-], at least 1e-12; a number or a list (sweep).",
+    ge=MIN_THRUST_COEFFICIENT,
+    le=0.1,
+    optional=True,
 )
 FloatOrList = float | list[float]
 NullableFloats = float | None | list[float | None]

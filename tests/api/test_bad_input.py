@@ -242,3 +242,96 @@ async def test_a_content_length_beside_chunked_transfer_encoding_is_not_trusted(
     declared length does not refuse a small chunked body."""
     assert await _call_with_chunks(app, b"100", [b" " * 600_000] * 4) == 413
     assert await _call_with_chunks(app, b"99999999", [b'{"thrust": 1000, ', b'"radius": 1.0}']) == 200
+
+
+# Hardening (issue 12): more members of each input-side defect class than the issue's own examples, which
+# tests/api/test_hardening.py replays. Each answered 500, stalled, or was accepted with a meaning nobody intended.
+BIG_DIGITS = "1" + "0" * 5000  # beyond Python's 4,300-digit integer-string limit
+FREE_C81 = ("FREE 1 3 1 3 1 2\n0.0\n-10.0 -1.0\n0.0 0.0\n10.0 1.0\n0.0\n-10.0 0.01\n0.0 0.01\n10.0 0.01\n"
+            "0.0\n-180 0\n180 0\n")
+POLAR = (" Mach =   0.300     Re =     1.000 e 6\n  alpha    CL        CD\n"
+         "  -5.0  -0.5  0.01\n   0.0   0.0  0.01\n   5.0   0.5  0.01\n")
+TABLE = {"name": "T", "lift": {"mach": [0.0], "alpha": [-10.0, 10.0], "values": [[-1.0], [1.0]]},
+         "drag": {"mach": [0.0], "alpha": [-10.0, 10.0], "values": [[0.01], [0.01]]}}
+BEMT = "/v1/axial/bemt"
+
+
+def bemt_with(airfoil, **extra):
+    return {"rotor": {**ROTOR, "airfoil": airfoil}, "collective": 6.0, **extra}
+
+
+HARDENING_CASES = [
+    # unit strings: the grammar, offset units, the float range
+    ("exponent beyond 4", M, with_(GOOD_MOMENTUM, radius="1 m**-5"), 422, "radius"),
+    ("doubled power operator", M, with_(GOOD_MOMENTUM, radius="1 m^^2"), 422, "radius"),
+    ("a number inside the unit", M, with_(GOOD_MOMENTUM, radius="2 m*1e300"), 422, "radius"),
+    ("a tower in a sweep item", M, with_(GOOD_MOMENTUM, climb_rate=["1 m/s", "1 m/s*3**3**15"]), 422, "climb_rate"),
+    ("a logarithmic unit", M, with_(GOOD_MOMENTUM, radius="3 dB"), 422, "radius"),
+    ("an offset unit in a rate", M, with_(GOOD_MOMENTUM, climb_rate="3 degF/s"), 422, "climb_rate"),
+    ("an offset temperature squared", M,
+     with_(GOOD_MOMENTUM, atmosphere={"pressure_altitude": 0, "outside_air_temperature": "15 degC**2"}), 422,
+     "atmosphere.outside_air_temperature"),
+    ("a tower in a chord table's unit", B,
+     with_(GOOD_BET, rotor__chord={"x": [0, 1], "values": [0.5, 0.4], "unit": "m*3**3**15"}), 422, "rotor"),
+    ("a 65-character quantity", M, with_(GOOD_MOMENTUM, radius="4" + " " * 63 + "m"), 422, "radius"),
+    ("overflow to infinity", M, with_(GOOD_MOMENTUM, thrust="1e300 Ykgf**4/kgf**3"), 422, "thrust"),
+    # tables: the map's size, references
+    ("a reference inside the airfoils map", BEMT,
+     bemt_with({"ref": "a"}, airfoils={"a": {"ref": "b"}, "b": {}}), 422, "airfoils.a.ref"),
+    ("an airfoils map of 65", BEMT, bemt_with({}, airfoils={f"a{k}": {} for k in range(65)}), 422, "airfoils"),
+    # table files: numbers and sizes the readers refuse, 422 naming the text
+    ("C81 Mach count of 100", BEMT, bemt_with({"c81": FREE_C81.replace("FREE 1 3", "FREE 100 3")}), 422,
+     "rotor.airfoil.c81"),
+    ("C81 count of 401 angles", "/v1/airfoils/parse", {"c81": FREE_C81.replace("1 3 1 3 1 2", "1 401 1 3 1 2")}, 422,
+     "c81"),
+    ("C81 angle of 1e300", BEMT, bemt_with({"c81": FREE_C81.replace("10.0 1.0", "1e300 1.0")}), 422,
+     "rotor.airfoil.c81"),
+    ("C81 angles 1e-9 deg apart", BEMT,
+     bemt_with({"c81": FREE_C81.replace("-10.0 -1.0\n0.0 0.0\n10.0 1.0", "-1e-9 -1.0\n0.0 0.0\n1e-9 1.0")}), 422,
+     "rotor.airfoil.c81"),
+    ("C81 drag of 1e308", BEMT, bemt_with({"c81": FREE_C81.replace("10.0 0.01", "10.0 1e308")}), 422,
+     "rotor.airfoil.c81"),
+    ("C81 in a section", BEMT,
+     bemt_with({"sections": [{"x": 0.2, "airfoil": {}}, {"x": 0.8, "airfoil": {"c81": FREE_C81.replace(
+         "0.0 0.01", "0.0 -0.01")}}]}), 422, "rotor.airfoil.sections.1.airfoil.c81"),
+    ("XFOIL Mach of 1e999", BEMT, bemt_with({"xfoil": [POLAR.replace("0.300", "1e999")]}), 422,
+     "rotor.airfoil.xfoil.0"),
+    ("XFOIL Reynolds exponent of 5,000 digits", "/v1/airfoils/parse",
+     {"xfoil": [POLAR.replace("e 6", "e " + "9" * 5000)]}, 422, "xfoil.0"),
+    ("XFOIL lift of 1e5", BEMT, bemt_with({"xfoil": [POLAR.replace("0.5  0.01", "1e5  0.01")]}), 422,
+     "rotor.airfoil.xfoil.0"),
+    ("XFOIL polars whose angles do not meet", BEMT,
+     bemt_with({"xfoil": [POLAR, POLAR.replace("0.300", "0.5").replace("  -5.0", "  20.0")
+                          .replace("   0.0 ", "  30.0 ").replace("   5.0", "  40.0")]}), 422, "rotor.airfoil.xfoil"),
+    ("JSON table angle of 190", BEMT,
+     bemt_with({"table": {**TABLE, "lift": {**TABLE["lift"], "alpha": [-10.0, 190.0]}}}), 422,
+     "rotor.airfoil.table.lift.alpha.1"),
+    ("JSON table of 100 Mach numbers", BEMT,
+     bemt_with({"table": {**TABLE, "drag": {"mach": [0.01 * k for k in range(100)], "alpha": [-10.0, 10.0],
+                                            "values": [[0.01] * 100] * 2}}}), 422, "rotor.airfoil.table.drag.mach"),
+    ("JSON table of negative moment 9", BEMT,
+     bemt_with({"table": {**TABLE, "moment": {"mach": [0.0], "alpha": [-10.0, 10.0], "values": [[0.0], [-9.0]]}}}),
+     422, "rotor.airfoil.table.moment"),
+    # numbers: too large for a float, sub-physical
+    ("5,000-digit integer in a table", BEMT, None, 422, "rotor.airfoil.table.lift.values.1.0"),
+    ("5,000-digit integer in a query", f"/v1/axial/induced-velocity-curve?points={BIG_DIGITS}", None, 422, "points"),
+    ("ct sweep item below 1e-12", B, with_(GOOD_BET, collective=..., ct=[0.005, 1e-13]), 422, "ct"),
+]
+#: Raw bodies of the cases above whose body is None (JSON that json.dumps cannot write).
+RAW_BODIES = {
+    "5,000-digit integer in a table": json.dumps(bemt_with({"table": TABLE})).replace("[1.0]]", f"[{BIG_DIGITS}]]"),
+}
+
+
+@pytest.mark.parametrize(
+    ("name", "path", "body", "status", "field"), HARDENING_CASES, ids=[c[0] for c in HARDENING_CASES]
+)
+async def test_hardening_regressions(client, name, path, body, status, field):
+    with anyio.fail_after(10):
+        if path.startswith("/v1/axial/induced-velocity-curve"):
+            response = await client.get(path)
+        elif body is None:
+            response = await client.post(path, content=RAW_BODIES[name], headers={"content-type": "application/json"})
+        else:
+            response = await client.post(path, json=body)
+    assert_problem(response, status, field)

@@ -12,7 +12,11 @@ Each operation is one test named after its operationId (``test_axial_bemt``; one
 because schemathesis's own per-operation items share a single node id under pytest 9), run through
 schemathesis's whole pipeline: the schema's examples, the coverage phase (the boundaries of every constraint,
 positive and negative) and hypothesis fuzzing with positive (schema-valid) and negative (schema-violating)
-requests. The last line of the module's output counts the requests sent and the statuses seen.
+requests. Few of those requests are valid (about 2% answered 200 in a default run: random bodies rarely meet every
+constraint), so ``test_perturbed_example`` fuzzes valid ones too: each example body of the schema with every number
+scaled by a random factor in [0.5, 2], through the same checks (about 70% answer 200). The last lines of the module's
+output count the requests sent, the statuses seen and the share that answered 200, for the schema's cases and the
+perturbed examples apart.
 
 Requests the fuzzer failed on are kept in ``FINDINGS`` and replayed on every run (``test_fuzz_finding``); an
 operation with a bug that has to be fixed in service/ or rotor_engine/ is listed in ``KNOWN_BUGS`` and marked
@@ -39,17 +43,20 @@ from __future__ import annotations
 
 import os
 from collections import Counter
+from urllib.parse import parse_qsl
 
 import pytest
 
 schemathesis = pytest.importorskip("schemathesis", minversion="4.0",
                                    reason="schemathesis>=4 is not installed (it belongs in the test extra)")
 
-from hypothesis import HealthCheck, settings  # noqa: E402
+from hypothesis import HealthCheck, example, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
 from schemathesis.checks import not_a_server_error  # noqa: E402
 from schemathesis.specs.openapi.checks import response_schema_conformance  # noqa: E402
 
 from service.config import Settings  # noqa: E402
+from service.examples import EXAMPLES  # noqa: E402
 from service.main import create_app  # noqa: E402
 
 FUZZ_EXAMPLES = int(os.environ.get("FUZZ_EXAMPLES", "100"))
@@ -81,21 +88,36 @@ def errors_are_problem_json(ctx, response, case) -> None:
 
 CHECKS = [not_a_server_error, response_schema_conformance, errors_are_problem_json]
 
-#: Requests sent per operation label, and per status code, in this run (printed at the end of the module).
+#: Requests sent per operation label, and per status code, in this run (printed at the end of the module); the
+#: perturbed examples' statuses apart.
 SENT: Counter[str] = Counter()
 STATUSES: Counter[int] = Counter()
+PERTURBED: Counter[int] = Counter()
+
+
+def _statuses(counts: Counter[int]) -> str:
+    total = sum(counts.values())
+    return (", ".join(f"{code}: {n}" for code, n in sorted(counts.items()))
+            + f"; {counts[200] / max(total, 1):.1%} answered 200")
 
 
 @pytest.fixture(scope="module", autouse=True)
 def _report_cases_sent(request):
     yield
+    reporter = request.config.pluginmanager.get_plugin("terminalreporter")
+    lines = []
     if SENT:
-        reporter = request.config.pluginmanager.get_plugin("terminalreporter")
-        line = (f"\nfuzz: {sum(SENT.values())} requests over {len(SENT)} operations (FUZZ_EXAMPLES={FUZZ_EXAMPLES}): "
-                + ", ".join(f"{label} {n}" for label, n in sorted(SENT.items()))
-                + "; statuses " + ", ".join(f"{code}: {n}" for code, n in sorted(STATUSES.items())))
-        if reporter is not None:
-            reporter.write_line(line)
+        lines.append(f"\nfuzz: {sum(SENT.values())} requests over {len(SENT)} operations "
+                     f"(FUZZ_EXAMPLES={FUZZ_EXAMPLES}): "
+                     + ", ".join(f"{label} {n}" for label, n in sorted(SENT.items()))
+                     + "; statuses " + _statuses(STATUSES))
+    if PERTURBED:
+        lines.append(f"fuzz: {sum(PERTURBED.values())} perturbed examples: statuses {_statuses(PERTURBED)}")
+    capture = request.config.pluginmanager.get_plugin("capturemanager")
+    if reporter is not None and capture is not None:
+        with capture.global_and_fixture_disabled():  # on the terminal, not in the teardown's captured output
+            for line in lines:
+                reporter.write_line(line)
 
 
 def _operation_test(path: str, method: str):
@@ -161,6 +183,16 @@ FINDINGS = [
     ("POST /v1/axial/bemt", {"rotor": {"radius": 1.0, "blade_count": 1, "chord": 1.0,
                                        "twist": 4.5486061683091316e-228, "tip_speed": 100.0},
                              "collective": 0.0, "climb_rate": 0.0}),
+    # found by the outside review of issue 12 (500s the fuzzer had not drawn), replayed here with the fuzzer's checks:
+    # pint overflowed evaluating the unit (OverflowError); fixed by the unit grammar (exponents |n| <= 4)
+    ("POST /v1/axial/momentum", {"thrust": 71172, "radius": "1 km**300/m**299"}),
+    # a C81 header count of 5,000 digits broke int() (Python's digit limit); fixed by the readers' table sizes
+    ("POST /v1/airfoils/parse", {"c81": "FREE 1" + "0" * 5000 + " 3 1 3 1 2\n"}),
+    # an XFOIL Reynolds number "1.000 e 400" overflowed 10.0 ** 400; fixed by reading it as a float and refusing inf
+    ("POST /v1/airfoils/parse", {"xfoil": [" Mach = 0.3  Re = 1.000 e 400\n alpha CL CD\n 0 0 0.01\n 5 0.5 0.01\n"]}),
+    # angles of attack of +-1e-300 deg made the lift-curve fit singular (LinAlgError); fixed by a minimum angle step
+    ("POST /v1/airfoils/parse", {"c81": "T 1 2 1 2 1 2\n0\n-1e-300 -0.1\n1e-300 0.1\n0\n-1 0.01\n1 0.01\n0\n"
+                                        "-1 0\n1 0\n"}),
 ]
 
 
@@ -191,3 +223,40 @@ def test_fuzzing_covers_every_api_operation():
             "GET /livez", "GET /readyz"} <= labels
     assert all(f"test_{APP.openapi()['paths'][path][method.lower()]['operationId']}" in globals()
                for path, method in OPERATIONS)
+
+
+#: The schema's example requests that have a body (the perturbations start from each).
+BODY_EXAMPLES = [(method, path, body) for method, path, body in EXAMPLES if body is not None]
+
+
+def perturbed(value):
+    """A strategy of ``value`` with every number scaled by a factor in [0.5, 2] (an integer rounded, so counts
+    stay integers), strings and booleans kept."""
+    if isinstance(value, bool) or not isinstance(value, int | float | list | dict):
+        return st.just(value)
+    if isinstance(value, int | float):
+        factor = st.floats(0.5, 2.0)
+        return factor.map(lambda f: round(value * f)) if isinstance(value, int) else factor.map(lambda f: value * f)
+    if isinstance(value, list):
+        return st.tuples(*map(perturbed, value)).map(list)
+    return st.fixed_dictionaries({key: perturbed(item) for key, item in value.items()})
+
+
+@pytest.mark.parametrize(("method", "path", "body"), BODY_EXAMPLES, ids=[f"{m} {p}" for m, p, _ in BODY_EXAMPLES])
+def test_perturbed_example(method, path, body):
+    """Valid requests fuzzed: an example body with perturbed numbers (the example itself first), with the fuzzer's
+    checks: no 5xx, the answer conforms to its schema, a 4xx is problem+json."""
+    operation_path, _, query = path.partition("?")
+    operation = SCHEMA[operation_path][method]
+    parameters = dict(parse_qsl(query)) or None
+
+    @settings(max_examples=max(FUZZ_EXAMPLES // 5, 1), deadline=None,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+    @given(perturbed(body))
+    @example(body)
+    def run(case_body):
+        case = operation.Case(body=case_body, query=parameters, media_type="application/json")
+        response = case.call_and_validate(checks=CHECKS)
+        PERTURBED[response.status_code] += 1
+
+    run()

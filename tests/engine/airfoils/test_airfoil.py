@@ -21,13 +21,16 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from rotor_engine.airfoils.models import (
+    NONNEGATIVE_DRAG,
     NOTES_DRAG_COEFFICIENTS,
     AirfoilFileError,
     AirfoilTable,
     LinearAirfoil,
     SectionedAirfoil,
     TableAirfoil,
+    coefficient_problem,
     prandtl_glauert_factor,
+    row_problem,
     section_drag_coefficient,
     section_lift_coefficient,
     section_out_of_range,
@@ -267,6 +270,7 @@ def test_moment_lookup_needs_a_moment_table():
     ((0.0,), (-1.0, 1.0), ((0,), (np.nan,)), r"values\[1\]\[0\] is not finite"),
     ((0.0, 0.5), (-1.0, 1.0), ((0,), (0,)), "one row per angle"),
     ((0.0,), (-1.0, np.inf), ((0,), (0,)), "alpha must be finite"),
+    ((0.0,), (-1e-300, 1e-300), ((0,), (0,)), "at least 1e-06 deg apart: index 1"),  # a singular lift fit
 ])
 def test_table_grids_are_validated(mach, alpha, values, match):
     with pytest.raises(OutsideValidityError, match=match):
@@ -441,3 +445,23 @@ def test_airfoil_file_error_carries_line_and_column():
     assert str(error) == "line 7, column 15: not a number"
     assert (error.line, error.column, error.reason, error.parameter) == (7, 15, "not a number", "text")
     assert isinstance(error, RotorEngineError)
+
+
+# --- what the table readers accept ------------------------------------------------------------------------
+
+@pytest.mark.parametrize("kind, row, refused", [
+    ("lift", (-5.0, 0.0, 5.0), None),  # the bound itself, MAX_TABLE_COEFFICIENT = 5
+    ("lift", (-1.0, 5.5, 7.0), (1, "|C_l| must be at most 5 (C_l = 5.5)")),
+    ("drag", (0.0, 0.01, 2.0), None),
+    ("drag", (0.01, -1e-9, -2.0), (1, "the drag table must give C_d0 >= 0 at every angle (C_d = -1e-09)")),
+    ("drag", (0.01, 6.0), (1, "|C_d| must be at most 5 (C_d = 6)")),
+    ("moment", (-0.1, -5.01), (1, "|C_m| must be at most 5 (C_m = -5.01)")),
+])
+def test_row_problem_finds_the_first_refused_coefficient(kind, row, refused):
+    assert row_problem(kind, row) == refused
+    assert (coefficient_problem(kind, row[refused[0]]) if refused else None) == (refused[1] if refused else None)
+
+
+def test_negative_drag_is_refused_in_the_words_the_linear_check_uses():
+    assert NONNEGATIVE_DRAG in coefficient_problem("drag", -0.01)
+    assert coefficient_problem("drag", np.inf) == "C_d = inf is not finite"

@@ -236,7 +236,9 @@ def test_wide_numbers_lose_decimals_to_fit_seven_columns():
     text = write_c81(TableAirfoil("WIDE", lift, drag, drag))
     assert text.splitlines()[2] == "-180.00-12.346"
     assert text.splitlines()[3] == " 180.00123.457"
-    assert parse_c81(text).lift.values == ((-12.346,), (123.457,))
+    with pytest.raises(AirfoilFileError, match=r"\|C_l\| must be at most 5 \(C_l = -12.346\)") as info:
+        parse_c81(text)  # what a table built in code may hold, the reader refuses (MAX_TABLE_COEFFICIENT)
+    assert (info.value.line, info.value.column) == (3, 8)
 
 
 def test_writer_refusals(mixed):
@@ -259,3 +261,47 @@ def test_writer_refusals(mixed):
 def test_long_names_are_cut_to_thirty_columns(mixed):
     text = write_c81(TableAirfoil("N" * 40, mixed.lift, mixed.drag, mixed.moment))
     assert parse_c81(text).name == "N" * 30
+
+
+# --- the reader's limits (rotor_engine.airfoils.models): each of these once answered 500 or a meaningless table --
+
+def free_c81(alphas, lift=lambda a: 0.1 * a, drag=lambda a: 0.01):
+    """A free-format file: C_l and C_d at Mach 0 on ``alphas`` [deg], C_m 0 at ±180°."""
+    def rows(f):
+        return "".join(f"{a!r} {f(a)!r}\n" for a in alphas)
+    n = len(alphas)
+    return f"FREE 1 {n} 1 {n} 1 2\n0.0\n" + rows(lift) + "0.0\n" + rows(drag) + "0.0\n-180.0 0.0\n180.0 0.0\n"
+
+
+def test_header_counts_beyond_the_table_sizes_are_refused_before_reading():
+    huge = "FREE 1" + "0" * 5000 + " 3 1 3 1 2\n"  # 5,001 digits: int() refuses it (Python's digit limit)
+    with pytest.raises(AirfoilFileError, match="at most 99 Mach numbers, not a number of 5001 digits") as info:
+        parse_c81(huge)
+    assert (info.value.line, info.value.column) == (1, 6)
+    with pytest.raises(AirfoilFileError, match="header count 2 of 6: a table has at most 400 angles of attack, "
+                                               "not 500") as info:
+        parse_c81(free_c81([-180 + 360 * k / 499 for k in range(500)]))
+    assert (info.value.line, info.value.column) == (1, 8)
+    most = [-180 + 360 * k / 399 for k in range(400)]
+    assert len(parse_c81(free_c81(most, lift=lambda a: 0.01 * a)).lift.alpha_degrees) == 400
+
+
+def test_angles_closer_than_the_minimum_step_are_refused():
+    # ±1e-300 deg made the lift-curve fit singular (numpy's SVD did not converge: 500)
+    with pytest.raises(OutsideValidityError, match=r"lift.alpha: angles of attack lie at least 1e-06 deg apart"):
+        parse_c81(free_c81([-1e-300, 1e-300]))
+    assert parse_c81(free_c81([-1e-6, 0.0, 1e-6], lift=lambda a: 1e-7 * a)).lift.alpha_degrees == (-1e-6, 0.0, 1e-6)
+
+
+@pytest.mark.parametrize("alphas, tables, line, number, match", [
+    ([-190.0, 0.0, 10.0], {}, 3, "-190.0", r"within ±180 deg, not -190"),
+    ([-10.0, 0.0, 10.0], {"drag": lambda a: 0.01 if a else -0.002}, 8, "-0.002",
+     r"the drag table must give C_d0 >= 0 at every angle \(C_d = -0.002\)"),
+    ([-10.0, 0.0, 10.0], {"lift": lambda a: 0.6 * a}, 3, "-6.0", r"\|C_l\| must be at most 5 \(C_l = -6\)"),
+])
+def test_angles_and_coefficients_beyond_the_limits_name_their_line(alphas, tables, line, number, match):
+    """The error is at the line of the offending row and the column where the offending ``number`` starts."""
+    text = free_c81(alphas, **tables)
+    with pytest.raises(AirfoilFileError, match=match) as info:
+        parse_c81(text)
+    assert (info.value.line, info.value.column) == (line, text.splitlines()[line - 1].index(number) + 1)

@@ -176,3 +176,50 @@ def test_no_column_header_and_too_few_points():
     lines = fixture("naca0012_mach030.pol").splitlines()[:13]
     with pytest.raises(AirfoilFileError, match="1 data line"):
         parse_xfoil_polar("\n".join(lines))
+
+
+# --- the reader's limits (rotor_engine.airfoils.models): each of these once answered 500 or a meaningless table --
+
+@pytest.mark.parametrize("line_number, text, at, match", [
+    # "Re = 1.000 e 400" overflowed 10.0 ** 400 (OverflowError); a 5,000-digit exponent broke int()
+    (9, " Mach =   0.300     Re =     1.000 e 400     Ncrit =   9.000", "1.000 e", "Reynolds number: inf is beyond"),
+    (9, " Mach =   0.300     Re =     1.000 e " + "9" * 5000, "1.000 e", "Reynolds number: inf is beyond"),
+    (9, " Mach =   0.300     Re =     " + "1" * 400, "1111", "Reynolds number: inf is beyond"),
+    (9, " Mach =   1e999     Re =     1.000 e 6", "1e999", "Mach number: inf is beyond"),
+    (15, "   0.000   0.0000   1e999   0.00102   0.0000   0.5820   0.5820", "1e999", "CD: inf is beyond"),
+    (15, "   0.000   0.0000   0.00561   0.00102   0.0000   0.5820   1e400", "1e400", "Bot_Xtr: inf is beyond"),
+    (15, " 190.000   0.0000   0.00561   0.00102   0.0000   0.5820   0.5820", "190", "within ±180 deg, not 190"),
+    (15, "   0.000   0.0000  -0.00010   0.00102   0.0000   0.5820   0.5820", "-0.00010",
+     r"the drag table must give C_d0 >= 0 at every angle \(C_d = -0.0001\)"),
+    (15, "   0.000   5.0100   0.00561   0.00102   0.0000   0.5820   0.5820", "5.01", r"\|C_l\| must be at most 5"),
+    (15, "   0.000   0.0000   0.00561   0.00102  -7.0000   0.5820   0.5820", "-7.0", r"\|C_m\| must be at most 5"),
+])
+def test_numbers_beyond_the_readers_limits_name_line_and_column(line_number, text, at, match):
+    """Each error is at the line edited and the column where the offending number (``at``) starts."""
+    with pytest.raises(AirfoilFileError, match=match) as info:
+        parse_xfoil_polar(edited(text, line_number))
+    assert (info.value.line, info.value.column) == (line_number, text.index(at) + 1)
+
+
+def polar_of(rows: int) -> str:
+    """The fixture's header over ``rows`` data lines at angles 0, 0.01, 0.02, ... deg."""
+    header = fixture("naca0012_mach030.pol").splitlines()[:12]
+    data = [f"{0.01 * k:.3f}   0.0000   0.00561   0.00102   0.0000   0.5820   0.5820" for k in range(rows)]
+    return "\n".join(header + data) + "\n"
+
+
+def test_a_polar_holds_at_most_max_table_angles_lines():
+    assert len(parse_xfoil_polar(polar_of(400)).alpha_degrees) == 400  # MAX_TABLE_ANGLES
+    with pytest.raises(AirfoilFileError, match="at most 400 data lines") as info:
+        parse_xfoil_polar(polar_of(2000))
+    assert (info.value.line, info.value.column) == (12 + 401, 1)  # the 401st data line; the header is 12 lines
+
+
+def test_combined_angles_are_limited_too():
+    # 0, 0.5, ..., 149.5 and 0.25, 0.75, ..., 149.75 deg: their common range [0.25, 149.5] holds 299 + 299
+    first = XfoilPolar("a", 0.3, 1e6, 9.0, tuple(float(k) * 0.5 for k in range(300)), (0.1,) * 300,
+                       (0.01,) * 300, None)
+    second = XfoilPolar("b", 0.5, 1e6, 9.0, tuple(float(k) * 0.5 + 0.25 for k in range(300)), (0.1,) * 300,
+                        (0.01,) * 300, None)
+    with pytest.raises(OutsideValidityError, match="table of 598 angles; at most 400"):
+        combine_xfoil_polars([first, second])
