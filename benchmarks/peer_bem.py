@@ -18,7 +18,9 @@ The case: 4 blades, R = 8 m, chord 0.6283 m (σ = 0.1), −8° linear twist from
 midpoint stations, C_l = 5.73 α, constant C_d = 0.0081 (dynbem's LinearPolar has a constant drag; ours is
 given the same), hover, ΩR = 200 m/s, ρ = 1.225 kg/m³, a sweep of collectives (pitch at 0.75R) 2°–12°.
 dynbem has no batch call, so it runs per point; ours runs the sweep as one array call (and, for the
-single-point ratio, per point too). Times are the best of ``--repeats`` runs.
+single-point ratio, per point too, with one Conditions object as a service request builds it). Times are the
+best of ``--repeats`` runs, in wall-clock time and, for the single point, in the process's CPU time too (the
+ratio a shared machine's other load does not move).
 
 The C_T agreement is a model comparison, not a convergence check: ours is the notes' small-angle BEMT
 (φ = λ/x, dT ∝ C_l x², no swirl), dynbem uses φ = atan2(v_a, v_t), dT ∝ (C_l cos φ − C_d sin φ)(v_a² + v_t²),
@@ -133,15 +135,17 @@ def _worker() -> None:
                                  v_hub_world=np.zeros(3), wind_world=np.zeros(3), omega_rad_s=omega, rho_kg_m3=rho)
               for c in _collectives_deg(case, points)]
     model.compute_forces(inputs[0], state)  # warm-up
-    best = math.inf
+    best, best_cpu = math.inf, math.inf
     for _ in range(repeats):
-        began = time.perf_counter()
+        began, began_cpu = time.perf_counter(), time.process_time()
         results = [model.compute_forces(i, state)[0] for i in inputs]
+        best_cpu = min(best_cpu, time.process_time() - began_cpu)
         best = min(best, time.perf_counter() - began)
     scale = rho * math.pi * radius**2 * case["tip_speed"] ** 2
     print(json.dumps({
         "version": importlib.metadata.version("dynbem"),
         "per_point_s": best / len(inputs),
+        "per_point_cpu_s": best_cpu / len(inputs),
         "ct": [float(-r.F_world[2]) / scale for r in results],  # NED: thrust up is F_z < 0
         "cq": [float(r.Q_spin) / (scale * radius) for r in results],
     }))
@@ -157,6 +161,7 @@ def run_ours(case: dict, points: int, repeats: int) -> dict:
     sys.path.insert(0, str(ROOT))
     from rotor_engine.airfoils.models import LinearAirfoil
     from rotor_engine.axial.bemt import bemt
+    from rotor_engine.conditions import Conditions
     from rotor_engine.rotor import Rotor, linear_twist, tapered_chord
 
     rotor = Rotor(case["radius"], case["blades"], tapered_chord(case["chord"]),
@@ -170,18 +175,23 @@ def run_ours(case: dict, points: int, repeats: int) -> dict:
 
     result = batched()  # warm-up, and the answer
     best = min(_timed(batched) for _ in range(repeats))
-    sample = collectives[:: max(1, len(collectives) // 100)]
-    single = min(_timed(lambda: [bemt(rotor, omega, rho, collective=float(c), stations=stations,
-                                      tip_loss="prandtl") for c in sample]) for _ in range(repeats)) / len(sample)
-    return {"per_point_s": best / len(collectives), "single_point_s": single,
+    sample = [float(c) for c in collectives[:: max(1, len(collectives) // 100)]]
+    conditions = Conditions(rho, omega)
+
+    def singles():
+        return [bemt(rotor, conditions, collective=c, stations=stations, tip_loss="prandtl") for c in sample]
+
+    single = min(_timed(singles) for _ in range(repeats)) / len(sample)
+    single_cpu = min(_timed(singles, time.process_time) for _ in range(repeats)) / len(sample)
+    return {"per_point_s": best / len(collectives), "single_point_s": single, "single_point_cpu_s": single_cpu,
             "ct": result.thrust_coefficient.tolist(), "cq": result.torque_coefficient.tolist(),
             "converged": bool(np.all(result.converged))}
 
 
-def _timed(function) -> float:
-    began = time.perf_counter()
+def _timed(function, clock=time.perf_counter) -> float:
+    began = clock()
     function()
-    return time.perf_counter() - began
+    return clock() - began
 
 
 # --------------------------------------------------------------------------------------------------------
@@ -210,7 +220,11 @@ def peer_rows(points: int = 1000, repeats: int = 3, venv: Path = DEFAULT_VENV,
         (f"peer {PEER} {peer['version']} (QuasiStaticBEM, per point, no batch call): per operating point",
          f"{peer['per_point_s'] * 1e6:.1f} us"),
         ("ours batched ÷ peer, time per operating point", f"{ours['per_point_s'] / peer['per_point_s']:.3f}"),
-        ("ours single-point call ÷ peer single point", f"{ours['single_point_s'] / peer['per_point_s']:.2f}"),
+        ("ours single-point call ÷ peer single point (goal <= 1)",
+         f"{ours['single_point_s'] / peer['per_point_s']:.2f}"),
+        ("… the same in CPU time (each process's own, which other load on the machine does not move)",
+         f"{ours['single_point_cpu_s'] / peer['per_point_cpu_s']:.2f} ({ours['single_point_cpu_s'] * 1e6:.0f} us vs "
+         f"{peer['per_point_cpu_s'] * 1e6:.0f} us)"),
         ("C_T agreement with the peer: max |ours/peer - 1| over the sweep",
          f"{rel[worst]:.1e} (at {collectives[worst]:.2f} deg: {ct_ours[worst]:.6f} vs {ct_peer[worst]:.6f})"),
         ("C_T agreement over collectives >= 3 deg (outboard pitch > 0): max |ours/peer - 1|",

@@ -27,14 +27,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotor_engine.airfoils.models import require_symmetric_linear_lift
+from rotor_engine.conditions import Conditions, as_conditions
 from rotor_engine.errors import ConvergenceError, NoSolutionError, OutsideValidityError, offending_indices, require
 from rotor_engine.inflow.induced_velocity import (
     DEFAULT_MODEL,
+    InducedVelocityModelName,
     get_induced_velocity_model,
     induced_velocity_ratio,
     solve_net_inflow,
 )
 from rotor_engine.inflow.momentum import hover_induced_velocity
+from rotor_engine.numerics.roots import bisect
 from rotor_engine.rotor import Rotor
 
 #: Largest stalled fraction of the blade for which autorotation can be sustained (§2.7) [-].
@@ -49,6 +52,8 @@ PROFILE_DRAG_TOLERANCE = 1e-15
 PROFILE_DRAG_MAX_ITERATIONS = 100
 #: Stations sampled on a twisted blade to bracket x_e and x_s [-].
 STATION_SAMPLES = 401
+#: Bisection steps locating x_e and x_s in their grid cell: 100 halvings reach machine precision.
+STATION_BISECTIONS = 100
 
 
 @dataclass(frozen=True)
@@ -149,16 +154,6 @@ def _is_untwisted(rotor: Rotor) -> bool:
     return bool(np.ptp(rotor.twist(x)) == 0.0)
 
 
-def _bisect(function, lower, upper, iterations=100):
-    """Vectorised bisection of ``function`` (per point) between stations with opposite signs."""
-    sign_lower = np.sign(function(lower))
-    for _ in range(iterations):  # fixed count: 100 halvings of a grid cell reach machine precision
-        middle = 0.5 * (lower + upper)
-        same = np.sign(function(middle)) == sign_lower
-        lower, upper = np.where(same, middle, lower), np.where(same, upper, middle)
-    return 0.5 * (lower + upper)
-
-
 def _single_crossing(values, x, name):
     """Grid cell (per row) of the one sign change of ``values``; raise if there is not exactly one."""
     change = np.signbit(values[:, :-1]) != np.signbit(values[:, 1:])
@@ -194,7 +189,7 @@ def _stations(rotor: Rotor, collective, lam, cd0, stall):
     found, lower, upper = _single_crossing(values, grid, "equilibrium")
     require(found & (values[:, 0] < 0), OutsideValidityError,
             "no single equilibrium station with driving sections inboard of it", parameter="collective")
-    x_e = _bisect(lambda x: force(x[:, None])[:, 0], lower, upper)
+    x_e = bisect(lambda x: force(x[:, None])[:, 0], lower, upper, max_iterations=STATION_BISECTIONS).x
     if stall is None:
         return x_e, np.full_like(x_e, np.nan)
     stalled = lambda x: (theta_of(x) - stall) * x - lam[:, None]  # noqa: E731  (x(α − α_s), α = θ − λ/x)
@@ -206,7 +201,8 @@ def _stations(rotor: Rotor, collective, lam, cd0, stall):
     everywhere = np.all(values > 0, axis=1)
     x_s = np.where(everywhere, 1.0, x0)
     if np.any(found):
-        x_s = np.where(found, _bisect(lambda x: stalled(x[:, None])[:, 0], lower, upper), x_s)
+        x_s = np.where(found, bisect(lambda x: stalled(x[:, None])[:, 0], lower, upper,
+                                     max_iterations=STATION_BISECTIONS).x, x_s)
     return x_e, x_s
 
 
@@ -220,10 +216,10 @@ def fast_tip_warnings(tip_speed) -> list[str]:
 
 def vertical_autorotation(
     rotor: Rotor,
-    air_density: float,
+    conditions: Conditions | float,
     weight: float,
     collective,
-    model: str = DEFAULT_MODEL,
+    model: InducedVelocityModelName = DEFAULT_MODEL,
     *,
     profile_drag_coefficient: float | None = None,
 ) -> VerticalAutorotationResult:
@@ -240,8 +236,9 @@ def vertical_autorotation(
     ----------
     rotor : Rotor
         Geometry; ``rotor.airfoil`` gives a, the drag polynomial and the (optional) stall angle.
-    air_density : float
-        ρ [kg/m^3].
+    conditions : Conditions
+        The air density ρ (a rotor speed, if any, is not used: T = W fixes it); the older call passes ρ [kg/m^3]
+        here.
     weight : float
         W = T [N], > 0.
     collective : array_like
@@ -265,8 +262,7 @@ def vertical_autorotation(
         another collective or model.
     """
     record = get_induced_velocity_model(model)
-    if not (np.ndim(air_density) == 0 and air_density > 0):
-        raise OutsideValidityError("air density must be one positive number", parameter="air_density")
+    air_density = as_conditions(conditions).air_density
     if not (np.ndim(weight) == 0 and weight > 0):
         raise OutsideValidityError("weight must be one positive number", parameter="weight")
     collective = np.asarray(collective, dtype=float)

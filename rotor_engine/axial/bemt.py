@@ -11,9 +11,8 @@ a stall model) the residual of the balance is solved per station by a vectorised
 finder. The solver is chosen from the airfoil's type; a new airfoil needs only ``lift_coefficient``,
 ``drag_coefficient``, ``lift_curve_slope`` (for the starting guess) and ``stall_angle``.
 
-Quadrature: the span [x0, 1] is cut into cells, uniform or clustered toward the tip; the stations are
-the cell midpoints and every spanwise integral is the midpoint rule ∫g dx ≈ Σ g(x_i) Δx_i (second order;
-the cosine cells make the tip-loss roll-off, which behaves like √(1 − x), smooth in the cell index).
+Quadrature: the midpoint rule over the cells of :mod:`rotor_engine.numerics.grids`; tip and root loss from
+:mod:`rotor_engine.inflow.tip_loss`; the root finders of :mod:`rotor_engine.numerics.roots`.
 
 Validity: normal working state, V_c ≥ 0, C_T > 0 with flow down through the disk; attached flow for
 the linear airfoil (stations above the stall angle are flagged); small inflow angles. A station with a
@@ -24,9 +23,10 @@ outside momentum theory; the result says so in ``warnings``.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import math
+import threading
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, get_args
 
 import numpy as np
 
@@ -36,6 +36,7 @@ from rotor_engine.airfoils.models import (
     section_lift_coefficient,
     section_out_of_range,
 )
+from rotor_engine.conditions import Conditions, as_conditions
 from rotor_engine.errors import (
     ConvergenceError,
     NoSolutionError,
@@ -45,79 +46,55 @@ from rotor_engine.errors import (
     require,
 )
 from rotor_engine.inflow.momentum import dimensional_totals, momentum_inflow_ratio
+from rotor_engine.inflow.tip_loss import TIP_LOSS_MODELS, AnnulusTipLoss, combined_loss, root_loss_coefficient
+from rotor_engine.numerics.grids import STATION_SPACINGS as STATION_SPACINGS  # the options of bemt(), named here too
+from rotor_engine.numerics.grids import StationSpacing, is_count, per_rotor, station_grid
+from rotor_engine.numerics.roots import illinois, rtsafe
 from rotor_engine.rotor import Rotor
 
-#: Floor on |λ| in the tip-loss exponent and on denominators, so nothing divides by zero [-].
+#: Floor on denominators, so nothing divides by zero [-].
 _TINY = 1e-12
 #: Default upper limit of the collective searched by :func:`bemt_trim` [rad] (30°).
 MAX_COLLECTIVE = float(np.radians(30.0))
 #: First step of :func:`bemt_trim` from its uniform-inflow starting collective [rad] (2°).
 TRIM_PROBE = float(np.radians(2.0))
-#: Smallest number of spanwise stations accepted [-].
-MIN_STATIONS = 4
+#: What an unconverged point does: raise ConvergenceError, or come back flagged.
+FailureMode = Literal["raise", "flag"]
+_FAILURE_MODES = get_args(FailureMode)
 
 
-class _Work:
-    """Scratch arrays of one shape, reused across the iterations of one call (internal).
+class _Work(dict):
+    """Scratch arrays of one shape by name, reused across the iterations of one call (internal).
 
     A large sweep spends most of its time allocating and first-touching fresh temporaries, not computing;
     writing into these with ``out=`` keeps the 1,000 × 50 sweep at a few milliseconds.
     """
 
     def __init__(self, shape):
+        super().__init__()
         self.shape = shape
-        self._arrays = {}
 
-    def __call__(self, name):
-        array = self._arrays.get(name)
-        if array is None:
-            array = self._arrays[name] = np.empty(self.shape)
+    def __missing__(self, name):
+        array = self[name] = np.empty(self.shape)
         return array
 
 
-def _prandtl(k, lam, work: _Work, tag: str):
-    """Prandtl's factor F = (2/π) arccos(e^{−f}), f = k/|λ|, and dF/dλ, §2.4 (arrays owned by ``work``).
-
-    ``k`` is (b/2)(1 − x) for the tip, (b/2)(x − x0) for the root, so that f = k/(x|φ|) with φ = λ/x.
-    F → 1 as λ → 0 (f → ∞) and F → 0 at the tip (k → 0); |λ| is floored at 1e-12, so neither limit
-    divides by zero.
-    """
-    abs_lam = np.abs(lam, out=work(tag + "|lam|"))
-    np.maximum(abs_lam, _TINY, out=abs_lam)
-    f = np.divide(k, abs_lam, out=work(tag + "f"))
-    e = np.negative(f, out=work(tag + "e"))
-    np.exp(e, out=e)
-    factor = np.arccos(e, out=work(tag + "F"))
-    factor *= 2.0 / np.pi  # §2.4, Prandtl
-    # dF/dλ = −(2/π) e^{-f} f / (λ √(1 − e^{-2f})), from df/dλ = −f/λ (it only steers Newton's step)
-    root = np.multiply(e, e, out=work(tag + "root"))
-    np.subtract(1.0, root, out=root)
-    np.maximum(root, _TINY, out=root)
-    np.sqrt(root, out=root)
-    root *= np.copysign(abs_lam, lam, out=abs_lam)
-    slope = np.multiply(e, f, out=work(tag + "dF"))
-    slope /= root
-    slope *= -2.0 / np.pi
-    return factor, slope
+#: Largest workspace (points × stations) kept between calls, per thread: a single point's or a small sweep's.
+KEPT_WORKSPACE_SIZE = 4096
+_KEPT = threading.local()
 
 
-#: Tip-loss models: name → (exponent coefficient k(x, b) with f = k/(x|φ|), or None for F = 1; description).
-TIP_LOSS_MODELS: dict[str, tuple[Callable | None, str]] = {
-    "prandtl": (
-        lambda x, blade_count: 0.5 * blade_count * (1.0 - x),
-        "Prandtl tip loss F = (2/π)arccos(exp(−f)), f = (b/2)(1 − x)/(x|φ|), notes §2.4",
-    ),
-    "none": (None, "no tip loss, F = 1 (the notes' BEMT, Eq. 2.5.38)"),
-}
-
-#: Station spacings: name → (map of the cell index t ∈ [0, 1] to the span fraction, description).
-STATION_SPACINGS: dict[str, tuple[Callable[[np.ndarray], np.ndarray], str]] = {
-    "uniform": (lambda t: t, "equal cells from x0 to 1, stations at the cell midpoints"),
-    "cosine": (
-        lambda t: np.sin(0.5 * np.pi * t),
-        "half-cosine cells x = x0 + (1 − x0) sin(πt/2), clustered toward the tip, stations at the midpoints",
-    ),
-}
+def _workspace(shape) -> _Work:
+    """Scratch arrays of ``shape``: this thread's kept ones for a small shape, else new (internal)."""
+    if shape[0] * shape[1] > KEPT_WORKSPACE_SIZE:
+        return _Work(shape)
+    kept = getattr(_KEPT, "workspaces", None)
+    if kept is None:
+        kept = _KEPT.workspaces = {}
+    work = kept.get(shape)
+    if work is None:
+        work = kept[shape] = _Work(shape)
+    return work
 
 
 @dataclass(frozen=True)
@@ -261,22 +238,58 @@ class BemtResult:
 
 
 @dataclass(frozen=True)
+class _Stations:
+    """What a rotor and the station options fix, each (n,) unless stated; kept with the rotor (internal)."""
+
+    x: np.ndarray
+    weight: np.ndarray
+    sigma: np.ndarray
+    twist: np.ndarray  # twist(x) and twist(0.75): θ = (θ_0.75 + twist) − twist_reference
+    twist_reference: object
+    k_tip: np.ndarray | None  # (b/2)(1 − x), None without tip loss
+    k_root: np.ndarray | None  # (b/2)(x − x0), None without root loss
+    half_sigma_x2: np.ndarray  # σx²/2
+    half_sigma_x3: np.ndarray  # σx³/2
+    sa: np.ndarray  # σa, σa/16, (σa/16)² and σa/8 of the closed form (with the airfoil's lift-curve slope)
+    sa16: np.ndarray
+    sa16_squared: np.ndarray
+    sa8: np.ndarray
+    closed_form: bool
+    solidity: float  # thrust-weighted σ = 3∫σ(x)x² dx
+
+
+def _stations(rotor: Rotor, stations, spacing, tip_loss, root_loss) -> _Stations:
+    grid = station_grid(rotor, stations, spacing)
+    x, sigma = grid.x, grid.local_solidity
+    tip_model = TIP_LOSS_MODELS[tip_loss][0]
+    closed_form = _uses_linear_lift(rotor.airfoil)
+    sa = sigma * rotor.airfoil.lift_curve_slope  # the closed form is every airfoil's start
+    sa16 = sa / 16.0
+    half_sigma_x2 = 0.5 * sigma * x * x
+    arrays = dict(
+        k_tip=None if tip_model is None else tip_model(x, rotor.blade_count),
+        k_root=root_loss_coefficient(x, rotor.blade_count, rotor.root_cutout) if root_loss else None,
+        half_sigma_x2=half_sigma_x2, half_sigma_x3=half_sigma_x2 * x, sa=sa, sa16=sa16, sa16_squared=sa16 * sa16,
+        sa8=0.125 * sa,
+    )
+    for array in arrays.values():  # shared by every call with this rotor: read-only
+        if isinstance(array, np.ndarray):
+            array.flags.writeable = False
+    return _Stations(x=x, weight=grid.weight, sigma=sigma, twist=grid.twist, twist_reference=grid.twist_reference,
+                     closed_form=closed_form, solidity=rotor.solidity, **arrays)
+
+
+@dataclass(slots=True)
 class _Setup:
     """Everything about a call that does not depend on the collective (internal)."""
 
     rotor: Rotor
-    x: np.ndarray  # (n,)
-    weight: np.ndarray  # (n,)
-    sigma: np.ndarray  # (n,)
-    k_tip: np.ndarray | None  # (n,) (b/2)(1 − x), None without tip loss
-    k_root: np.ndarray | None  # (n,) (b/2)(x − x0), None without root loss
+    stations: _Stations
     tip_speed: float
     speed_of_sound: float | None
     tolerance: float
     max_iterations: int
-    closed_form: bool
     tip_loss_name: str
-    solidity: float
 
 
 def _uses_linear_lift(airfoil) -> bool:
@@ -285,56 +298,30 @@ def _uses_linear_lift(airfoil) -> bool:
             and type(airfoil).lift_coefficient is LinearAirfoil.lift_coefficient)
 
 
-def _setup(rotor, omega, air_density, stations, spacing, tip_loss, root_loss, tolerance, max_iterations,
-           speed_of_sound) -> _Setup:
-    if not (np.isfinite(omega) and omega > 0):
-        raise OutsideValidityError("rotor speed must be positive and finite", parameter="omega")
-    if not (np.isfinite(air_density) and air_density > 0):
-        raise OutsideValidityError("air density must be positive and finite", parameter="air_density")
-    if not isinstance(stations, (int, np.integer)) or isinstance(stations, bool) or stations < MIN_STATIONS:
-        raise OutsideValidityError(f"stations must be an integer >= {MIN_STATIONS}", parameter="stations")
-    if spacing not in STATION_SPACINGS:
-        raise RotorEngineError(f"unknown station spacing {spacing!r}; use one of {sorted(STATION_SPACINGS)}",
-                               parameter="spacing")
+def _setup(rotor, conditions: Conditions, stations, spacing, tip_loss, root_loss, tolerance,
+           max_iterations) -> _Setup:
+    grid = station_grid(rotor, stations, spacing)  # checks stations and spacing first
     if tip_loss not in TIP_LOSS_MODELS:
         raise RotorEngineError(f"unknown tip-loss model {tip_loss!r}; use one of {sorted(TIP_LOSS_MODELS)}",
                                parameter="tip_loss")
-    if not (np.isfinite(tolerance) and tolerance > 0):
+    if not (tolerance > 0.0 and math.isfinite(tolerance)):
         raise OutsideValidityError("tolerance must be positive", parameter="tolerance")
-    if not isinstance(max_iterations, (int, np.integer)) or isinstance(max_iterations, bool) or max_iterations < 1:
+    if not is_count(max_iterations, 1):
         raise OutsideValidityError("max_iterations must be a positive integer", parameter="max_iterations")
-    if speed_of_sound is not None and not (np.isfinite(speed_of_sound) and speed_of_sound > 0):
-        raise OutsideValidityError("speed of sound must be positive", parameter="speed_of_sound")
-    n = int(stations)
-    x0 = rotor.root_cutout
-    edges = x0 + (1.0 - x0) * STATION_SPACINGS[spacing][0](np.linspace(0.0, 1.0, n + 1))
-    x = 0.5 * (edges[1:] + edges[:-1])
-    half_b = 0.5 * rotor.blade_count
-    tip_model = TIP_LOSS_MODELS[tip_loss][0]
-    sigma = np.broadcast_to(np.asarray(rotor.local_solidity(x), dtype=float), x.shape)
-    twist_offset = np.broadcast_to(np.asarray(rotor.pitch(0.0, x), dtype=float), x.shape)
-    if not (np.all(np.isfinite(sigma)) and np.all(sigma > 0)):
-        raise OutsideValidityError("the chord must be positive and finite at every station", parameter="chord")
-    if not np.all(np.isfinite(twist_offset)):
-        raise OutsideValidityError("the twist must be finite at every station", parameter="twist")
+    root_loss = bool(root_loss)
+    key = ("bemt", grid.x.size, spacing, tip_loss, root_loss)
     return _Setup(
         rotor=rotor,
-        x=x,
-        weight=np.diff(edges),
-        sigma=sigma,
-        k_tip=None if tip_model is None else tip_model(x, rotor.blade_count),
-        k_root=half_b * (x - x0) if root_loss else None,
-        tip_speed=float(omega * rotor.radius),
-        speed_of_sound=None if speed_of_sound is None else float(speed_of_sound),
+        stations=per_rotor(rotor, key, lambda: _stations(rotor, stations, spacing, tip_loss, root_loss)),
+        tip_speed=conditions.tip_speed(rotor.radius),
+        speed_of_sound=conditions.speed_of_sound,
         tolerance=float(tolerance),
         max_iterations=int(max_iterations),
-        closed_form=_uses_linear_lift(rotor.airfoil),
         tip_loss_name=tip_loss + (" + root" if root_loss else ""),
-        solidity=rotor.solidity,  # thrust-weighted σ = 3∫σ(x)x² dx
     )
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)
 class _Grid:
     """Per-solve arrays, all of the full shape (N, n) and contiguous (internal)."""
 
@@ -346,49 +333,42 @@ class _Grid:
     k_root: np.ndarray | None  # (b/2)(x − x0), None without root loss
 
 
+def _full(a, shape):
+    """``a`` of shape (n,) (or broadcastable) as a contiguous (N, n) array: a view of one row when N = 1."""
+    if a is None:
+        return None
+    if a.shape == shape[1:] and shape[0] == 1:
+        return a[None]
+    return np.ascontiguousarray(np.broadcast_to(a, shape), dtype=float)
+
+
 def _grid(s: _Setup, collective, lam_c) -> _Grid:
-    shape = (collective.shape[0], s.x.shape[0])
-
-    def full(a):
-        return None if a is None else np.ascontiguousarray(np.broadcast_to(a, shape), dtype=float)
-
-    theta = full(s.rotor.pitch(collective[:, None], s.x))  # θ(x) = θ_0.75 + twist(x) − twist(0.75)
-    return _Grid(x=full(s.x), sigma=full(s.sigma), theta=theta,
-                 lc=full(lam_c[:, None]) if lam_c.any() else None, k_tip=full(s.k_tip), k_root=full(s.k_root))
-
-
-def _loss_factor(g: _Grid, lam, work: _Work | None = None):
-    """Combined tip and root loss F(λ) and dF/dλ, §2.4 (F = 1 without either)."""
-    work = _Work(lam.shape) if work is None else work
-    if g.k_tip is None and g.k_root is None:
-        return np.ones_like(lam), np.zeros_like(lam)
-    if g.k_root is None:
-        return _prandtl(g.k_tip, lam, work, "tip")
-    root, d_root = _prandtl(g.k_root, lam, work, "root")
-    if g.k_tip is None:
-        return root, d_root
-    tip, d_tip = _prandtl(g.k_tip, lam, work, "tip")
-    d_tip *= root
-    d_root *= tip
-    d_tip += d_root
-    tip *= root
-    return tip, d_tip
+    st = s.stations
+    shape = (collective.shape[0], st.x.shape[0])
+    theta = collective[:, None] + st.twist - st.twist_reference  # θ(x) = θ_0.75 + twist(x) − twist(0.75)
+    if theta.shape != shape or not theta.flags.c_contiguous:
+        theta = _full(theta, shape)
+    lc = _full(lam_c[:, None], shape) if np.count_nonzero(lam_c) else None
+    return _Grid(x=_full(st.x, shape), sigma=_full(st.sigma, shape), theta=theta, lc=lc,
+                 k_tip=_full(st.k_tip, shape), k_root=_full(st.k_root, shape))
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)
 class _Linear:
     """Static parts of the linear-lift balance for one solve (internal)."""
 
     sa: np.ndarray  # σa
     sa16: np.ndarray  # σa/16
+    sa16_squared: np.ndarray  # (σa/16)²
     b: np.ndarray  # σa max(θx, 0)/8
     thx: np.ndarray  # θx
     lc: np.ndarray | None  # λ_c, None in hover
     down: tuple | None  # indices of stations with θx < 0, None if there are none
 
 
-def _closed_form_inflow(F, k: _Linear, work: _Work):
-    """λ of the linear-lift annulus balance at fixed F, and ∂λ/∂F, Eq. (2.5.38) (arrays owned by ``work``).
+def _closed_form_inflow(F, k: _Linear, work: _Work, slope: bool = True):
+    """λ of the linear-lift annulus balance at fixed F (None: F = 1, the notes' own Eq. 2.5.38), and with ``slope``
+    ∂λ/∂F, Eq. (2.5.38) (arrays owned by ``work``).
 
     Written multiplied through by F so that F → 0 at the tip stays finite (λ → θx there): with
     C = σa/16 − Fλ_c/2, B = σaθx/8 and S = √(C² + FB), λ = (S − C)/F = B/(S + C), the form without
@@ -396,40 +376,45 @@ def _closed_form_inflow(F, k: _Linear, work: _Work):
     4F|λ|(λ − λ_c) = (σa/2)(θx − λ): λ = σaθx/(C' + √(C'² − 8Fσaθx)), C' = σa/2 + 4Fλ_c.
     The root lies between θx and λ_c (θx ≥ 0) or between θx and 0 (θx < 0), whatever F.
     ∂λ/∂F = −4|λ|(λ − λ_c)/(σa/2 + 4F d(|λ|(λ − λ_c))/dλ), which is −λ(λ − λ_c)/(2S) for λ ≥ 0.
+    With F = 1 every product by F is left out (it is exact).
     """
     if k.lc is None:
-        c = k.sa16
+        c, c_squared = k.sa16, k.sa16_squared
     else:
-        c = np.multiply(F, k.lc, out=work("c"))
-        c *= -0.5
+        c = np.multiply(k.lc, -0.5, work["c"]) if F is None else np.multiply(F, k.lc, work["c"])
+        if F is not None:
+            c *= -0.5
         c += k.sa16
-    s = np.multiply(F, k.b, out=work("s"))
-    tmp = np.multiply(c, c, out=work("tmp"))
-    s += tmp
-    np.sqrt(s, out=s)
-    lam = np.add(s, c, out=work("lam"))
-    if k.lc is None or (c > 0.0).all():
-        np.divide(k.b, lam, out=lam)  # Eq. (2.5.38), cancellation-free form
+        c_squared = np.multiply(c, c, work["c2"])
+    s = np.add(k.b, c_squared, work["s"]) if F is None else np.multiply(F, k.b, work["s"])
+    if F is not None:
+        s += c_squared
+    np.sqrt(s, s)
+    lam = np.add(s, c, work["lam"])
+    positive = None if k.lc is None else c > 0.0
+    if positive is None or np.count_nonzero(positive) == positive.size:
+        np.divide(k.b, lam, lam)  # Eq. (2.5.38), cancellation-free form
     else:
-        pos = c > 0.0
-        lam[pos] = k.b[pos] / lam[pos]  # Eq. (2.5.38)
-        neg = ~pos  # F > σa/(8λ_c) > 0 here
-        lam[neg] = (s[neg] - c[neg]) / F[neg]  # Eq. (2.5.38)
-    dlam = np.multiply(lam, lam, out=work("dlam")) if k.lc is None else np.subtract(lam, k.lc, out=work("dlam"))
-    if k.lc is not None:
-        dlam *= lam
-    np.maximum(s, _TINY, out=tmp)
-    dlam /= tmp
-    dlam *= -0.5
+        lam[positive] = k.b[positive] / lam[positive]  # Eq. (2.5.38)
+        negative = ~positive  # F > σa/(8λ_c) > 0 here
+        lam[negative] = s[negative] - c[negative] if F is None else (s[negative] - c[negative]) / F[negative]
+    dlam = None
+    if slope:
+        dlam = np.multiply(lam, lam, work["dlam"]) if k.lc is None else np.subtract(lam, k.lc, work["dlam"])
+        if k.lc is not None:
+            dlam *= lam
+        dlam /= np.maximum(s, _TINY, out=work["floor"])
+        dlam *= -0.5
     if k.down is not None:
         i = k.down
-        f_dn, sa_dn, neg = F[i], k.sa[i], k.thx[i]
+        f_dn, sa_dn, neg = (1.0 if F is None else F[i]), k.sa[i], k.thx[i]
         lc_dn = 0.0 if k.lc is None else k.lc[i]
         c_dn = 0.5 * sa_dn + 4.0 * f_dn * lc_dn
         s_dn = np.sqrt(c_dn * c_dn - 8.0 * f_dn * sa_dn * neg)
         lam_dn = sa_dn * neg / (c_dn + s_dn)
         lam[i] = lam_dn
-        dlam[i] = 4.0 * lam_dn * (lam_dn - lc_dn) / s_dn
+        if slope:
+            dlam[i] = 4.0 * lam_dn * (lam_dn - lc_dn) / s_dn
     return lam, dlam
 
 
@@ -439,56 +424,38 @@ def _solve_closed_form(s: _Setup, g: _Grid):
     The fixed point λ = G(F(λ)) is the root of λ − G(F(λ)), found by Newton's method safeguarded by
     bisection (rtsafe): the root lies between θx and λ_c (or θx and 0 where θx < 0) whatever F, and every
     evaluation narrows that bracket; a Newton step that leaves it is replaced by the bracket's midpoint.
-    Returns λ, converged per point, iterations.
+    The start is the closed form with F = 1, the notes' Eq. (2.5.38). Returns λ, converged per point,
+    iterations.
     """
-    work = _Work(g.theta.shape)
-    sa = g.sigma * s.rotor.airfoil.lift_curve_slope
-    thx = g.theta * g.x
-    down = np.nonzero(thx < 0.0)
-    k = _Linear(sa=sa, sa16=sa / 16.0, b=0.125 * sa * np.maximum(thx, 0.0), thx=thx, lc=g.lc,
-                down=down if down[0].size else None)
-    lam = _closed_form_inflow(np.ones_like(thx), k, work)[0].copy()  # F = 1: the notes' Eq. (2.5.38)
-    n_points = thx.shape[0]
+    shape = g.theta.shape
+    work = _workspace(shape)  # scratch only: nothing returned lives in it
+    st = s.stations
+    sa = _full(st.sa, shape)
+    thx = np.multiply(g.theta, g.x)
+    negative = np.less(thx, 0.0)
+    down = np.nonzero(negative) if np.count_nonzero(negative) else None
+    k = _Linear(sa=sa, sa16=_full(st.sa16, shape), sa16_squared=_full(st.sa16_squared, shape),
+                b=np.multiply(_full(st.sa8, shape), np.maximum(thx, 0.0)), thx=thx, lc=g.lc, down=down)
+    lam = _closed_form_inflow(None, k, work, slope=False)[0].copy()  # F = 1: the notes' Eq. (2.5.38)
+    n_points = shape[0]
     if g.k_tip is None and g.k_root is None:
         return lam, np.ones(n_points, dtype=bool), 1
     ref = 0.0 if g.lc is None else g.lc.copy()
     if k.down is not None and g.lc is not None:
         ref[k.down] = 0.0
-    lo, hi = np.minimum(thx, ref), np.maximum(thx, ref)
-    spare = np.empty_like(lam)
-    older = hi - lo  # |step| two iterations back (rtsafe's dxold), the bracket width to start
-    old = older.copy()
-    done = np.zeros(n_points, dtype=bool)
-    iterations = 0
-    for iterations in range(1, s.max_iterations + 1):
-        F, dF = _loss_factor(g, lam, work)
+
+    def gap(lam):  # λ − G(F(λ)) (< 0 below the root) and its slope, floored at 0.1
+        F, dF = combined_loss(g.k_tip, g.k_root, lam, work)
         fixed, slope = _closed_form_inflow(F, k, work)
-        gap = np.subtract(lam, fixed, out=work("gap"))  # λ − G(F(λ)): < 0 below the root, > 0 above
-        below = gap < 0.0
-        np.copyto(lo, lam, where=below)
-        np.copyto(hi, lam, where=~below)
+        difference = np.subtract(lam, fixed, work["gap"])
         slope *= dF
-        np.subtract(1.0, slope, out=slope)  # d/dλ [λ − G(F(λ))]
+        np.subtract(1.0, slope, slope)  # d/dλ [λ − G(F(λ))]
         np.maximum(slope, 0.1, out=slope)
-        gap /= slope  # Newton step ...
-        new = np.subtract(lam, gap, out=spare)
-        np.abs(gap, out=gap)
-        older *= 0.5
-        bisect = (new < lo) | (new > hi) | (gap > older)
-        if bisect.any():  # ... or bisection where it leaves the bracket or does not halve in two steps
-            mid = np.add(lo, hi, out=work("mid"))
-            mid *= 0.5
-            np.copyto(new, mid, where=bisect)
-        step = np.subtract(new, lam, out=older)
-        np.abs(step, out=step)
-        old, older = step, old
-        if done.any():
-            np.copyto(new, lam, where=done[:, None])
-        lam, spare = new, lam
-        done |= step.max(axis=1) <= s.tolerance
-        if done.all():
-            break
-    return lam, done, iterations
+        return difference, slope
+
+    root = rtsafe(gap, lam, np.minimum(thx, ref), np.maximum(thx, ref), xtol=s.tolerance,
+                  max_iterations=s.max_iterations, together=1)
+    return root.x, root.converged[:, 0], root.iterations
 
 
 def _mach(s: _Setup, g: _Grid, lam):
@@ -499,7 +466,7 @@ def _mach(s: _Setup, g: _Grid, lam):
 
 def _balance(s: _Setup, g: _Grid, lam):
     """Annulus residual (σ/2)C_l(θ − λ/x)x² − 4F|λ|(λ − λ_c)x, Eq. (2.5.37) nondimensional."""
-    F, _ = _loss_factor(g, lam)
+    F = combined_loss(g.k_tip, g.k_root, lam, slope=False)
     cl = section_lift_coefficient(s.rotor.airfoil, g.theta - lam / g.x, _mach(s, g, lam), g.x)
     momentum = np.abs(lam) * (lam if g.lc is None else lam - g.lc)
     return g.x * (0.5 * g.sigma * cl * g.x - 4.0 * F * momentum)  # Eq. (2.5.37)
@@ -529,50 +496,34 @@ def _solve_root_finder(s: _Setup, g: _Grid):
         fb_new = np.where(low, fa, np.where(high, _balance(s, g, b_new), fb))
         a, b, fa, fb = a_new, b_new, fa_new, fb_new
     bracketed = np.all((fa >= 0.0) & (fb <= 0.0), axis=1)
-
-    def settled():
-        return np.all((np.abs(b - a) <= s.tolerance) | (fb == 0.0), axis=1)
-
-    done = ~bracketed | settled()
-    while iterations < s.max_iterations and not done.all():
-        iterations += 1
-        denom = fb - fa
-        flat = denom == 0.0
-        c = np.where(flat, 0.5 * (a + b), b - fb * (b - a) / np.where(flat, -1.0, denom))
-        c = np.clip(c, np.minimum(a, b), np.maximum(a, b))
-        fc = _balance(s, g, c)
-        crossed = fc * fb < 0.0
-        frozen = done[:, None]
-        a = np.where(frozen | ~crossed, a, b)
-        fa = np.where(frozen, fa, np.where(crossed, fb, 0.5 * fa))  # Illinois: halve the retained end
-        b = np.where(frozen, b, c)
-        fb = np.where(frozen, fb, fc)
-        done |= settled()
-    return b, bracketed & settled(), iterations
+    root = illinois(lambda lam: _balance(s, g, lam), a, b, fa, fb, xtol=s.tolerance,
+                    max_iterations=s.max_iterations - iterations, active=bracketed[:, None], together=1)
+    return root.x, root.converged[:, 0], iterations + root.iterations
 
 
 def _solve(s: _Setup, collective, lam_c):
     """Inflow and totals for 1-D ``collective`` and ``lam_c`` (internal; no validity checks)."""
     g = _grid(s, collective, lam_c)
-    solve = _solve_closed_form if s.closed_form else _solve_root_finder
+    st = s.stations
+    solve = _solve_closed_form if st.closed_form else _solve_root_finder
     lam, converged, iterations = solve(s, g)
     airfoil = s.rotor.airfoil
-    x, w, sigma = g.x, s.weight, g.sigma
-    F, _ = _loss_factor(g, lam)
+    x, w, shape = g.x, st.weight, lam.shape
+    F = combined_loss(g.k_tip, g.k_root, lam, slope=False)
     phi = lam / x  # small-angle inflow angle, §2.5
     alpha = g.theta - phi
     mach = _mach(s, g, lam)
     cl = np.asarray(section_lift_coefficient(airfoil, alpha, mach, x), dtype=float)
     cd = np.asarray(section_drag_coefficient(airfoil, alpha, mach, x), dtype=float)
-    outside = np.asarray(section_out_of_range(airfoil, alpha, mach, x), dtype=bool)
-    half_sigma_x2 = 0.5 * sigma * x * x
-    dct = half_sigma_x2 * cl  # dC_T/dx = (σ/2) C_l x², Eq. (2.5.35)
-    dcq0 = half_sigma_x2 * x * cd  # profile part of dC_Q/dx
+    # a plain linear airfoil has no table to leave
+    outside = None if st.closed_form else np.asarray(section_out_of_range(airfoil, alpha, mach, x), dtype=bool)
+    dct = _full(st.half_sigma_x2, shape) * cl  # dC_T/dx = (σ/2) C_l x², Eq. (2.5.35)
+    dcq0 = _full(st.half_sigma_x3, shape) * cd  # profile part of dC_Q/dx, (σ/2) C_d x³
     dcq = dct * lam + dcq0  # dC_Q/dx = (σ/2)(φ C_l + C_d) x³ with φ x³ = λ x², §2.5
     lam_i = lam if g.lc is None else lam - g.lc
     residual = np.max(np.abs(dct - 4.0 * F * np.abs(lam) * lam_i * x), axis=1)  # Eq. (2.5.37)
     stall = getattr(airfoil, "stall_angle", None)
-    stalled = alpha > stall if stall is not None else np.zeros(alpha.shape, dtype=bool)
+    stalled = alpha > stall if stall is not None else np.zeros(shape, dtype=bool)
     return dict(
         collective=collective, lam_c=lam_c, grid=g, lam=lam, F=F, phi=phi, alpha=alpha, mach=mach,
         cl=cl, cd=cd, dct=dct, dcq=dcq, ct=dct @ w, cq=dcq @ w, cpi=(lam_i * dct) @ w, cp0=dcq0 @ w,
@@ -580,10 +531,14 @@ def _solve(s: _Setup, collective, lam_c):
     )
 
 
+def _any(mask) -> bool:
+    return np.count_nonzero(mask) > 0
+
+
 def _result(s: _Setup, raw, air_density, on_failure) -> BemtResult:
     """Validity checks and the public result from the internal solution."""
     converged = raw["converged"]
-    if on_failure == "raise" and not converged.all():
+    if on_failure == "raise" and _any(~converged):
         bad = offending_indices(~converged)
         raise ConvergenceError(
             f"BEMT inflow iteration did not reach tolerance {s.tolerance:g} at operating point(s) {bad}",
@@ -591,39 +546,43 @@ def _result(s: _Setup, raw, air_density, on_failure) -> BemtResult:
             parameter="collective", indices=bad,
         )
     ct, lam_c = raw["ct"], raw["lam_c"]
-    require(ct > 0.0, OutsideValidityError,
-            "collective gives no positive thrust with inflow down through the disk (C_T <= 0): outside "
-            "the normal working state that BEMT in hover and climb covers", parameter="collective")
+    thrusting = ct > 0.0
+    if _any(~thrusting):
+        require(thrusting, OutsideValidityError,
+                "collective gives no positive thrust with inflow down through the disk (C_T <= 0): outside "
+                "the normal working state that BEMT in hover and climb covers", parameter="collective")
     lam = raw["lam"]
-    x, w = s.x, s.weight
+    st = s.stations
+    x, w = st.x, st.weight
     x0 = s.rotor.root_cutout
     lam_mom = momentum_inflow_ratio(ct, lam_c)  # Eq. (2.3.33) solved for λ
     cp_ideal = ct * lam_mom  # C_T^1.5/√2 in hover, Eq. (2.2.21)
     ideal_induced = ct * (0.5 * ct / lam_mom)  # C_T λ_i, λ_i = C_T/(2λ) without λ − λ_c's cancellation in climb
-    kappa = np.divide(raw["cpi"], ideal_induced, out=np.full(np.broadcast(raw["cpi"], ideal_induced).shape, np.nan),
+    kappa = np.divide(raw["cpi"], ideal_induced, out=np.full(ideal_induced.shape, np.nan),
                       where=ideal_induced > 0.0)  # undefined (NaN, refused by the service) without induced power
     cpc = lam_c * ct
     cq = raw["cq"]
-    sigma_mean = s.solidity
+    sigma_mean = st.solidity
     shape = lam.shape
     stalled = raw["stalled"]
     warnings = []
-    if not converged.all():
+    if _any(~converged):
         warnings.append(f"inflow not converged at operating point(s) {offending_indices(~converged)}; "
                         "values are the last iterate")
-    if stalled.any():
+    if _any(stalled):
         warnings.append(f"stations above the stall angle at operating point(s) "
                         f"{offending_indices(stalled.any(axis=1))}")
-    outside = np.broadcast_to(raw["outside"], shape)
-    if outside.any():
+    if raw["outside"] is not None and _any(raw["outside"]):
+        outside = np.broadcast_to(raw["outside"], shape)
         warnings.append(f"section coefficients held at the airfoil table's edge (angle of attack or Mach outside "
                         f"the table) at operating point(s) {offending_indices(outside.any(axis=1))}")
-    if (lam < 0.0).any():
+    upflow = lam < 0.0
+    if _any(upflow):
         warnings.append(f"upflow through the disk (λ < 0) at negatively pitched stations at operating point(s) "
-                        f"{offending_indices((lam < 0.0).any(axis=1))}: momentum theory does not hold there")
+                        f"{offending_indices(upflow.any(axis=1))}: momentum theory does not hold there")
     stations = BemtStations(
         x=raw["grid"].x,
-        weight=np.broadcast_to(w, shape),
+        weight=_full(w, shape) if shape[0] == 1 else np.broadcast_to(w, shape),
         pitch=raw["grid"].theta,
         local_solidity=raw["grid"].sigma,
         inflow_ratio=lam,
@@ -657,13 +616,17 @@ def _result(s: _Setup, raw, air_density, on_failure) -> BemtResult:
         residual=raw["residual"],
         stations=stations,
         solidity=sigma_mean,
-        solver="closed_form" if s.closed_form else "root_finder",
+        solver="closed_form" if st.closed_form else "root_finder",
         tip_loss=s.tip_loss_name,
         warnings=tuple(warnings),
     )
 
 
 def _operating_points(first, name, climb_rate, tip_speed):
+    if isinstance(first, float | int) and isinstance(climb_rate, float | int):  # one point (np.float64 is a float)
+        first, climb_rate = float(first), float(climb_rate)
+        if math.isfinite(first) and math.isfinite(climb_rate) and climb_rate >= 0.0:
+            return np.array([first]), np.array([climb_rate]) / tip_speed
     first = np.asarray(first, dtype=float)
     climb_rate = np.asarray(climb_rate, dtype=float)
     try:
@@ -682,25 +645,25 @@ def _operating_points(first, name, climb_rate, tip_speed):
 
 def check_failure_mode(on_failure) -> None:
     """Refuse an ``on_failure`` other than "raise" or "flag"."""
-    if on_failure not in ("raise", "flag"):
+    if on_failure not in _FAILURE_MODES:
         raise RotorEngineError(f"on_failure must be 'raise' or 'flag', not {on_failure!r}", parameter="on_failure")
 
 
 def bemt(
     rotor: Rotor,
-    omega: float,
-    air_density: float,
+    conditions: Conditions | float,
+    air_density: float | None = None,
     *,
     collective,
     climb_rate=0.0,
     stations: int = 50,
-    spacing: Literal["uniform", "cosine"] = "uniform",
-    tip_loss: Literal["prandtl", "none"] = "prandtl",
+    spacing: StationSpacing = "uniform",
+    tip_loss: AnnulusTipLoss = "prandtl",
     root_loss: bool = False,
     tolerance: float = 1e-10,
     max_iterations: int = 100,
     speed_of_sound: float | None = None,
-    on_failure: Literal["raise", "flag"] = "raise",
+    on_failure: FailureMode = "raise",
 ) -> BemtResult:
     """Blade element momentum theory of a rotor in hover or axial climb, Eqs. (2.5.35)–(2.5.38), §2.4.
 
@@ -708,10 +671,9 @@ def bemt(
     ----------
     rotor : Rotor
         Geometry and airfoil. θ(x) = rotor.pitch(collective, x), σ(x) = rotor.local_solidity(x).
-    omega : float
-        Rotor speed Ω [rad/s], > 0.
-    air_density : float
-        ρ [kg/m^3], > 0.
+    conditions : Conditions
+        Rotor speed Ω, air density ρ and, optionally, the speed of sound a (see ``speed_of_sound``). The older
+        call passes Ω [rad/s] here and ρ [kg/m^3] as ``air_density`` (and a as ``speed_of_sound``).
     collective : array_like
         Pitch at 0.75R, θ_0.75 [rad]; scalar or 1-D, broadcast against ``climb_rate``.
     climb_rate : array_like
@@ -719,9 +681,10 @@ def bemt(
     stations : int
         Number of spanwise cells n ≥ 4; the stations are their midpoints [-].
     spacing : {"uniform", "cosine"}
-        Cell layout, see :data:`STATION_SPACINGS` ("cosine" clusters cells toward the tip).
+        Cell layout, see :data:`rotor_engine.numerics.grids.STATION_SPACINGS` ("cosine" clusters cells toward
+        the tip).
     tip_loss : {"prandtl", "none"}
-        Tip-loss model, see :data:`TIP_LOSS_MODELS`.
+        Tip-loss model, see :data:`rotor_engine.inflow.tip_loss.TIP_LOSS_MODELS`.
     root_loss : bool
         Multiply F by Prandtl's root factor, f_root = (b/2)(x − x0)/(x|φ|), §2.4.
     tolerance : float
@@ -729,8 +692,9 @@ def bemt(
     max_iterations : int
         Iteration limit of the inflow solver.
     speed_of_sound : float, optional
-        a [m/s]; when given, the section Mach number ΩR√(x² + λ²)/a is passed to the airfoil (which a
-        tabulated airfoil may use); otherwise the airfoil receives ``mach=None``.
+        a [m/s] of the older call (else ``conditions.speed_of_sound``); when given, the section Mach number
+        ΩR√(x² + λ²)/a is passed to the airfoil (which a tabulated airfoil may use); otherwise the airfoil
+        receives ``mach=None``.
     on_failure : {"raise", "flag"}
         A point whose iteration does not converge raises :class:`ConvergenceError` (default) or, with
         "flag", is returned with ``converged`` False, its (finite) last iterate and a warning.
@@ -743,7 +707,7 @@ def bemt(
     Raises
     ------
     OutsideValidityError
-        C_T ≤ 0 at some point (parameter "collective"), a negative climb rate, bad options.
+        C_T ≤ 0 at some point (parameter "collective"), a negative climb rate, bad conditions or options.
     ConvergenceError
         The inflow iteration did not converge (``on_failure="raise"``).
 
@@ -756,22 +720,22 @@ def bemt(
     lift curve. Totals are midpoint-rule integrals over [x0, 1]; C_P = C_Pi + C_Pc + C_P0 exactly.
     """
     check_failure_mode(on_failure)
-    s = _setup(rotor, omega, air_density, stations, spacing, tip_loss, root_loss, tolerance, max_iterations,
-               speed_of_sound)
+    conditions = as_conditions(conditions, air_density, speed_of_sound)
+    s = _setup(rotor, conditions, stations, spacing, tip_loss, root_loss, tolerance, max_iterations)
     collective, lam_c = _operating_points(collective, "collective", climb_rate, s.tip_speed)
-    return _result(s, _solve(s, collective, lam_c), air_density, on_failure)
+    return _result(s, _solve(s, collective, lam_c), conditions.air_density, on_failure)
 
 
 def bemt_trim(
     rotor: Rotor,
-    omega: float,
-    air_density: float,
+    conditions: Conditions | float,
+    air_density: float | None = None,
     *,
     thrust_coefficient,
     climb_rate=0.0,
     stations: int = 50,
-    spacing: Literal["uniform", "cosine"] = "uniform",
-    tip_loss: Literal["prandtl", "none"] = "prandtl",
+    spacing: StationSpacing = "uniform",
+    tip_loss: AnnulusTipLoss = "prandtl",
     root_loss: bool = False,
     tolerance: float = 1e-10,
     max_iterations: int = 100,
@@ -800,7 +764,7 @@ def bemt_trim(
         Convergence tolerance on the collective [rad].
     max_trim_iterations : int
         Iteration limit of the collective search.
-    rotor, omega, air_density, stations, spacing, tip_loss, root_loss, tolerance, max_iterations,
+    rotor, conditions, air_density, stations, spacing, tip_loss, root_loss, tolerance, max_iterations,
     speed_of_sound
         As for :func:`bemt`.
 
@@ -817,8 +781,8 @@ def bemt_trim(
     ConvergenceError
         The collective search (or an inflow solve) did not converge.
     """
-    s = _setup(rotor, omega, air_density, stations, spacing, tip_loss, root_loss, tolerance, max_iterations,
-               speed_of_sound)
+    conditions = as_conditions(conditions, air_density, speed_of_sound)
+    s = _setup(rotor, conditions, stations, spacing, tip_loss, root_loss, tolerance, max_iterations)
     if not (np.isfinite(max_collective) and 0.0 < max_collective < 0.5 * np.pi):
         raise OutsideValidityError("max_collective must lie in (0, π/2) rad", parameter="max_collective")
     target, lam_c = _operating_points(thrust_coefficient, "thrust_coefficient", climb_rate, s.tip_speed)
@@ -842,7 +806,7 @@ def bemt_trim(
     # start: the uniform-inflow BET inverse θ_0.75 = 6C_T/(σa) + (3/2)λ, λ from momentum (the notes'
     # θ₀ = 6C_T/(σa) + (3/2)√(C_T/2) in hover, §2.2), then a probe TRIM_PROBE toward the root
     lam_mom = momentum_inflow_ratio(target, lam_c)  # Eq. (2.3.33)
-    guess = 6.0 * target / (s.solidity * rotor.airfoil.lift_curve_slope) + 1.5 * lam_mom
+    guess = 6.0 * target / (s.stations.solidity * rotor.airfoil.lift_curve_slope) + 1.5 * lam_mom
     guess = np.clip(guess, bottom, top)
     f_guess = excess(guess)
     up = f_guess < 0.0  # C_T rises with the collective
@@ -861,26 +825,13 @@ def bemt_trim(
                 parameter="thrust_coefficient")
         a, fa = np.where(open_, limit, a), np.where(open_, f_limit, fa)
         b, fb = np.where(open_, probe, b), np.where(open_, f_probe, fb)
-    done = (fb == 0.0) | (np.abs(b - a) <= collective_tolerance)
-    for _ in range(int(max_trim_iterations)):
-        if done.all():
-            break
-        denom = fb - fa
-        flat = denom == 0.0
-        c = np.where(flat, 0.5 * (a + b), b - fb * (b - a) / np.where(flat, 1.0, denom))
-        c = np.clip(c, np.minimum(a, b), np.maximum(a, b))
-        step = np.abs(c - b)
-        fc = excess(np.where(done, b, c))
-        crossed = fc * fb < 0.0
-        a = np.where(done | ~crossed, a, b)
-        fa = np.where(done, fa, np.where(crossed, fb, 0.5 * fa))  # Illinois: halve the retained end
-        b = np.where(done, b, c)
-        fb = np.where(done, fb, fc)
-        done |= (fb == 0.0) | (step <= collective_tolerance) | (np.abs(b - a) <= collective_tolerance)
-    if not done.all():
-        bad = offending_indices(~done)
+    trim = illinois(excess, a, b, fa, fb, xtol=collective_tolerance, steptol=collective_tolerance,
+                    max_iterations=int(max_trim_iterations))
+    if not trim.converged.all():
+        bad = offending_indices(~trim.converged)
         raise ConvergenceError(f"collective trim did not converge at operating point(s) {bad}",
-                               iterations=int(max_trim_iterations), residual=float(np.max(np.abs(fb))),
+                               iterations=int(max_trim_iterations), residual=float(np.max(trim.residual)),
                                parameter="thrust_coefficient", indices=bad)
+    b = trim.x
     raw = last["raw"] if np.array_equal(last["theta"], b) else _solve(s, b, lam_c)
-    return _result(s, raw, air_density, "raise")
+    return _result(s, raw, conditions.air_density, "raise")

@@ -5,12 +5,11 @@ collective sweep of equilibrium descent rates, the driving and driven regions of
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 
 from rotor_engine.axial.autorotation import STALLED_FRACTION_LIMIT, fast_tip_warnings
-from rotor_engine.axial.bemt import check_failure_mode
+from rotor_engine.axial.bemt import FailureMode, check_failure_mode
 from rotor_engine.axial.bemt_descent import (
     AUTOROTATION_FIRST_TRIAL,
     CLIMB_INFLOW_RESOLUTION,
@@ -20,6 +19,7 @@ from rotor_engine.axial.bemt_descent import (
     _solve,
     _station_warnings,
 )
+from rotor_engine.conditions import Conditions, as_conditions
 from rotor_engine.errors import (
     ConvergenceError,
     NoSolutionError,
@@ -28,7 +28,10 @@ from rotor_engine.errors import (
     offending_indices,
     require,
 )
-from rotor_engine.inflow.induced_velocity import DEFAULT_MODEL, induced_velocity_ratio
+from rotor_engine.inflow.induced_velocity import DEFAULT_MODEL, InducedVelocityModelName, induced_velocity_ratio
+from rotor_engine.inflow.tip_loss import AnnulusTipLoss
+from rotor_engine.numerics.grids import StationSpacing
+from rotor_engine.numerics.roots import illinois
 from rotor_engine.rotor import Rotor
 
 # --------------------------------------------------------------------------------------------------
@@ -192,19 +195,19 @@ def _regions(x, x0, dcq, alpha, stall):
 
 def bemt_autorotation(
     rotor: Rotor,
-    air_density: float,
+    conditions: Conditions | float,
     weight: float,
     collective,
-    model: str = DEFAULT_MODEL,
+    model: InducedVelocityModelName = DEFAULT_MODEL,
     *,
     stations: int = 50,
-    spacing: Literal["uniform", "cosine"] = "uniform",
-    tip_loss: Literal["prandtl", "none"] = "prandtl",
+    spacing: StationSpacing = "uniform",
+    tip_loss: AnnulusTipLoss = "prandtl",
     tolerance: float = 1e-12,
     torque_tolerance: float = 1e-12,
     max_iterations: int = 100,
     max_descent_inflow: float = MAX_DESCENT_INFLOW,
-    on_failure: Literal["raise", "flag"] = "raise",
+    on_failure: FailureMode = "raise",
 ) -> BemtAutorotationResult:
     """Steady vertical autorotation by BEMT: the descent rate at which the shaft torque vanishes, §2.7.
 
@@ -221,8 +224,9 @@ def bemt_autorotation(
     ----------
     rotor : Rotor
         Geometry; ``rotor.airfoil`` gives C_l, C_d and the (optional) stall angle.
-    air_density : float
-        ρ [kg/m^3], > 0.
+    conditions : Conditions
+        The air density ρ (its rotor speed, if any, is not used: T = W fixes it); the older call passes ρ
+        [kg/m^3] here.
     weight : float
         W = T [N], > 0.
     collective : array_like
@@ -257,8 +261,7 @@ def bemt_autorotation(
         Bad inputs.
     """
     check_failure_mode(on_failure)
-    if not (np.ndim(air_density) == 0 and np.isfinite(air_density) and air_density > 0):
-        raise OutsideValidityError("air density must be one positive number", parameter="air_density")
+    air_density = as_conditions(conditions).air_density
     if not (np.ndim(weight) == 0 and np.isfinite(weight) and weight > 0):
         raise OutsideValidityError("weight must be one positive number", parameter="weight")
     if not (np.isfinite(max_descent_inflow) and max_descent_inflow > abs(AUTOROTATION_FIRST_TRIAL)):
@@ -294,24 +297,11 @@ def bemt_autorotation(
     require(q_lo < 0.0, NoSolutionError,
             f"no power-off descent: C_Q stays positive down to λ_c = -{max_descent_inflow:g} "
             "(|V_c| = that fraction of the tip speed)", parameter="collective")
-    a, fa, b, fb = lo, q_lo, hi, q_hi
-    done = (np.abs(fb) <= torque_tolerance) | (np.abs(b - a) <= CLIMB_INFLOW_RESOLUTION)
-    for _ in range(max_iterations):  # Illinois on C_Q(λ_c), vectorised over the collectives
-        if done.all():
-            break
-        iterations += 1
-        denom = fb - fa
-        flat = denom == 0.0
-        c = np.where(flat, 0.5 * (a + b), b - fb * (b - a) / np.where(flat, 1.0, denom))
-        c = np.clip(c, np.minimum(a, b), np.maximum(a, b))
-        fc = torque(np.where(done, b, c))
-        live = ~done
-        crossed = live & (np.signbit(fc) != np.signbit(fb))  # signs, not the product (it can underflow)
-        a = np.where(crossed, b, a)
-        fa = np.where(crossed, fb, np.where(live, 0.5 * fa, fa))  # Illinois: halve the retained end
-        b, fb = np.where(live, c, b), np.where(live, fc, fb)
-        done |= (np.abs(fb) <= torque_tolerance) | (np.abs(b - a) <= CLIMB_INFLOW_RESOLUTION)
-    lam_c = np.where(np.abs(fa) < np.abs(fb), a, b)
+    # Illinois on C_Q(λ_c), vectorised over the collectives
+    root = illinois(torque, lo, hi, q_lo, q_hi, xtol=CLIMB_INFLOW_RESOLUTION, ftol=torque_tolerance,
+                    max_iterations=max_iterations, answer="closest")
+    iterations += root.iterations
+    lam_c = root.x
     raw = _solve(ctx, theta, lam_c)
     cq, ct = raw["cq"], raw["ct"]
     converged = (np.abs(cq) <= torque_tolerance) & raw["converged"]

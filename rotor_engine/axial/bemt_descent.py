@@ -48,8 +48,8 @@ Rules this module chooses (the notes leave them open):
   stations are vortex ring (net > 0) or turbulent wake (net ≤ 0).
 * The disk's own flight state is that of x = V_c/v_h with v_h from the total C_T (descent's state logic).
 
-Quadrature, station grids and tip-loss registry are :mod:`rotor_engine.bemt`'s (midpoint rule over
-cells, :data:`~rotor_engine.bemt.STATION_SPACINGS`, :data:`~rotor_engine.bemt.TIP_LOSS_MODELS`). No root
+Quadrature, station grids and tip-loss registry are :mod:`rotor_engine.axial.bemt`'s (midpoint rule over the
+cells of :mod:`rotor_engine.numerics.grids`, :data:`~rotor_engine.inflow.tip_loss.TIP_LOSS_MODELS`). No root
 loss and no Mach number here (the airfoil receives ``mach=None``).
 
 Validity: small angles; momentum theory only where ``momentum_valid``; the empirical curves are disk
@@ -60,11 +60,11 @@ is unsteady. Upflow (λ < 0) is the normal windmill-brake state in descent and i
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
 
 import numpy as np
 
-from rotor_engine.axial.bemt import MIN_STATIONS, STATION_SPACINGS, TIP_LOSS_MODELS, SpanwiseLoads, check_failure_mode
+from rotor_engine.axial.bemt import FailureMode, SpanwiseLoads, check_failure_mode
+from rotor_engine.conditions import Conditions, as_conditions
 from rotor_engine.errors import ConvergenceError, OutsideValidityError, RotorEngineError, offending_indices, require
 from rotor_engine.inflow.induced_velocity import (
     DEFAULT_MODEL,
@@ -73,10 +73,14 @@ from rotor_engine.inflow.induced_velocity import (
     MOMENTUM_WINDMILL_BRAKE,
     TURBULENT_WAKE_MARGIN,
     InducedVelocityModel,
+    InducedVelocityModelName,
     get_induced_velocity_model,
     induced_velocity_ratio,
 )
 from rotor_engine.inflow.momentum import dimensional_totals
+from rotor_engine.inflow.tip_loss import TIP_LOSS_MODELS, AnnulusTipLoss, prandtl
+from rotor_engine.numerics.grids import StationSpacing, is_count, station_grid
+from rotor_engine.numerics.roots import illinois
 from rotor_engine.rotor import Rotor
 
 #: Floor on |λ| in the tip-loss exponent and on λ_h in ratios, so nothing divides by zero [-].
@@ -198,7 +202,7 @@ class BemtDescentResult:
     model : str
         Induced-velocity model (key of :data:`rotor_engine.descent.INDUCED_VELOCITY_MODELS`).
     tip_loss : str
-        Tip-loss model (key of :data:`rotor_engine.bemt.TIP_LOSS_MODELS`).
+        Tip-loss model (key of :data:`rotor_engine.inflow.tip_loss.TIP_LOSS_MODELS`).
     warnings : tuple of str
         Where the answer leaves momentum theory or the model's validity, naming the points.
     """
@@ -266,38 +270,21 @@ def _section(method, airfoil, alpha, x):
     return np.asarray(method(alpha, None), dtype=float)
 
 
-def _is_count(value, least) -> bool:
-    return isinstance(value, (int, np.integer)) and not isinstance(value, bool) and value >= least
-
-
 def _context(rotor, model, stations, spacing, tip_loss, tolerance, max_iterations) -> _Context:
     record = get_induced_velocity_model(model)
-    if not _is_count(stations, MIN_STATIONS):
-        raise OutsideValidityError(f"stations must be an integer >= {MIN_STATIONS}", parameter="stations")
-    if spacing not in STATION_SPACINGS:
-        raise RotorEngineError(f"unknown station spacing {spacing!r}; use one of {sorted(STATION_SPACINGS)}",
-                               parameter="spacing")
+    grid = station_grid(rotor, stations, spacing)
     if tip_loss not in TIP_LOSS_MODELS:
         raise RotorEngineError(f"unknown tip-loss model {tip_loss!r}; use one of {sorted(TIP_LOSS_MODELS)}",
                                parameter="tip_loss")
     if not (np.isfinite(tolerance) and tolerance > 0):
         raise OutsideValidityError("tolerance must be positive", parameter="tolerance")
-    if not _is_count(max_iterations, 1):
+    if not is_count(max_iterations, 1):
         raise OutsideValidityError("max_iterations must be a positive integer", parameter="max_iterations")
-    n = int(stations)
-    x0 = rotor.root_cutout
-    edges = x0 + (1.0 - x0) * STATION_SPACINGS[spacing][0](np.linspace(0.0, 1.0, n + 1))
-    x = 0.5 * (edges[1:] + edges[:-1])  # cell midpoints, as bemt
-    sigma = np.broadcast_to(np.asarray(rotor.local_solidity(x), dtype=float), x.shape)
-    twist_offset = np.broadcast_to(np.asarray(rotor.pitch(0.0, x), dtype=float), x.shape)
-    if not (np.all(np.isfinite(sigma)) and np.all(sigma > 0)):
-        raise OutsideValidityError("the chord must be positive and finite at every station", parameter="chord")
-    if not np.all(np.isfinite(twist_offset)):
-        raise OutsideValidityError("the twist must be finite at every station", parameter="twist")
     tip_model = TIP_LOSS_MODELS[tip_loss][0]
+    x = grid.x
     return _Context(
-        rotor=rotor, record=record, x=x, weight=np.diff(edges), sigma=np.array(sigma),
-        twist_offset=np.array(twist_offset),
+        rotor=rotor, record=record, x=x, weight=grid.weight, sigma=grid.local_solidity,
+        twist_offset=grid.pitch_offset,
         k_tip=None if tip_model is None else np.asarray(tip_model(x, rotor.blade_count), dtype=float),
         tolerance=float(tolerance), max_iterations=int(max_iterations), tip_loss=tip_loss,
         solidity=float(rotor.solidity),
@@ -334,11 +321,8 @@ class _Stations:
         return self.half_sigma_x2 * _section(airfoil.lift_coefficient, airfoil, self.theta - lam / self.x, self.x)
 
     def loss(self, lam):
-        """Prandtl's F = (2/π) arccos(e^{−f}), f = (b/2)(1 − x)/|λ| = (b/2)(1 − x)/(x|φ|), §2.4."""
-        if self.k_tip is None:
-            return np.ones(self.shape)
-        f = self.k_tip / np.maximum(np.abs(lam), _TINY)
-        return (2.0 / np.pi) * np.arccos(np.exp(-f))  # §2.4, with |φ|
+        """Prandtl's F with f = (b/2)(1 − x)/|λ| = (b/2)(1 − x)/(x|φ|), §2.4."""
+        return np.ones(self.shape) if self.k_tip is None else prandtl(self.k_tip, lam)
 
     def piece_inflow(self, mu, piece=None):
         """λ = λ_c + λ_h f_k(λ_c/λ_h) on the empirical piece k of each station (or the given piece)."""
@@ -490,44 +474,11 @@ def _solve(ctx: _Context, collective, lam_c):
     """Station inflow and totals for 1-D ``collective`` [rad] and ``lam_c`` [-] (internal, no checks)."""
     st = _Stations(ctx, collective, lam_c)
     a, fa, lam_a, b, fb, lam_b, unbracketed, expansions, positive = _search_brackets(st)
-    tol = ctx.tolerance
-    done = unbracketed | (fa == 0.0) | (fb == 0.0) | (np.abs(lam_b - lam_a) <= tol)
-    iterations = 0
-    width_before = np.abs(b - a)
-    ra, rb = fa.copy(), fb.copy()  # true residuals at a and b (fa is scaled by the Illinois halving)
-    while iterations < ctx.max_iterations and not done.all():  # vectorised Illinois (regula falsi)
-        iterations += 1
-        denom = fb - fa
-        flat = denom == 0.0
-        c = np.where(flat, 0.5 * (a + b), b - fb * (b - a) / np.where(flat, 1.0, denom))
-        width = np.abs(b - a)
-        if iterations % 3 == 0:  # safeguard: bisect where three steps did not halve the bracket
-            slow = width > 0.5 * width_before
-            c = np.where(slow, 0.5 * (a + b), c)
-            width_before = width
-        # step at least half the tolerance toward a (in t units, via the bracket's dλ/dt), so that once b
-        # sits on the root the next point lands across it and closes the bracket (Dekker's rule)
-        slope = np.abs(lam_b - lam_a) / np.maximum(width, np.finfo(float).tiny)
-        least = 0.5 * tol / np.maximum(slope, 1.0)
-        short = np.abs(c - b) < least
-        c = np.where(short, np.where(width <= 2.0 * least, 0.5 * (a + b), b + np.sign(a - b) * least), c)
-        c = np.clip(c, np.minimum(a, b), np.maximum(a, b))
-        c = np.where(done, b, c)
-        lam_new, fc = st.evaluate(c)
-        live = ~done
-        crossed = live & (np.signbit(fc) != np.signbit(fb))  # signs, not the product (it can underflow)
-        a, lam_a, ra = np.where(crossed, b, a), np.where(crossed, lam_b, lam_a), np.where(crossed, rb, ra)
-        fa = np.where(crossed, fb, np.where(live, 0.5 * fa, fa))  # Illinois: halve the retained end
-        b, fb, lam_b = np.where(live, c, b), np.where(live, fc, fb), np.where(live, lam_new, lam_b)
-        rb = np.where(live, fc, rb)
-        done |= (fb == 0.0) | (np.abs(lam_b - lam_a) <= tol)
-    at_a = np.abs(ra) < np.abs(rb)  # return the bracket end closer to balance
-    t = np.where(at_a, a, b)
-    lam = np.where(at_a, lam_a, lam_b)
-    residual = np.abs(np.where(at_a, ra, rb))
-    station_converged = done & ~unbracketed
-    return _distribution(st, lam, t, residual, station_converged, positive, iterations + expansions,
-                         unbracketed)
+    root = illinois(lambda t: st.evaluate(t)[::-1], a, b, fa, fb, xtol=ctx.tolerance,
+                    max_iterations=ctx.max_iterations, active=~unbracketed, safeguard=3, least_step=True,
+                    answer="closest", y_bracket=(lam_a, lam_b))
+    return _distribution(st, root.y, root.x, root.residual, root.converged, positive,
+                         root.iterations + expansions, unbracketed)
 
 
 def _distribution(st: _Stations, lam, t, residual, converged, positive, iterations, unbracketed):
@@ -645,18 +596,18 @@ def _operating_points(collective, climb_rate, tip_speed):
 
 def bemt_descent(
     rotor: Rotor,
-    omega: float,
-    air_density: float,
+    conditions: Conditions | float,
+    air_density: float | None = None,
     *,
     collective,
     climb_rate,
-    model: str = DEFAULT_MODEL,
+    model: InducedVelocityModelName = DEFAULT_MODEL,
     stations: int = 50,
-    spacing: Literal["uniform", "cosine"] = "uniform",
-    tip_loss: Literal["prandtl", "none"] = "prandtl",
+    spacing: StationSpacing = "uniform",
+    tip_loss: AnnulusTipLoss = "prandtl",
     tolerance: float = 1e-10,
     max_iterations: int = 100,
-    on_failure: Literal["raise", "flag"] = "raise",
+    on_failure: FailureMode = "raise",
 ) -> BemtDescentResult:
     """BEMT of a rotor in any axial state, climb to deep descent, §2.4–2.6 (Eqs. 2.5.35–2.5.37, 2.5.3).
 
@@ -669,10 +620,9 @@ def bemt_descent(
     ----------
     rotor : Rotor
         Geometry and airfoil. θ(x) = rotor.pitch(collective, x), σ(x) = rotor.local_solidity(x).
-    omega : float
-        Rotor speed Ω [rad/s], > 0.
-    air_density : float
-        ρ [kg/m^3], > 0.
+    conditions : Conditions
+        Rotor speed Ω and air density ρ (a speed of sound is not used: no Mach number here). The older call
+        passes Ω [rad/s] here and ρ [kg/m^3] as ``air_density``.
     collective : array_like
         Pitch at 0.75R, θ_0.75 [rad]; scalar or 1-D, broadcast against ``climb_rate``.
     climb_rate : array_like
@@ -682,9 +632,9 @@ def bemt_descent(
     stations : int
         Number of spanwise cells n ≥ 4; the stations are their midpoints [-].
     spacing : {"uniform", "cosine"}
-        Cell layout, see :data:`rotor_engine.bemt.STATION_SPACINGS`.
+        Cell layout, see :data:`rotor_engine.numerics.grids.STATION_SPACINGS`.
     tip_loss : {"prandtl", "none"}
-        Tip-loss model, see :data:`rotor_engine.bemt.TIP_LOSS_MODELS`.
+        Tip-loss model, see :data:`rotor_engine.inflow.tip_loss.TIP_LOSS_MODELS`.
     tolerance : float
         Convergence tolerance on the station inflow ratio λ (bracket width) [-].
     max_iterations : int
@@ -701,7 +651,7 @@ def bemt_descent(
     Raises
     ------
     OutsideValidityError
-        Bad rotor speed, density, stations, tolerance, non-finite inputs.
+        Bad conditions, stations, tolerance, non-finite inputs.
     RotorEngineError
         Unknown model, spacing or tip-loss name.
     ConvergenceError
@@ -715,12 +665,9 @@ def bemt_descent(
     uniform-inflow BET of :func:`rotor_engine.descent.descent_bet` closed by the same curve.
     """
     check_failure_mode(on_failure)
-    if not (np.ndim(omega) == 0 and np.isfinite(omega) and omega > 0):
-        raise OutsideValidityError("rotor speed must be positive and finite", parameter="omega")
-    if not (np.ndim(air_density) == 0 and np.isfinite(air_density) and air_density > 0):
-        raise OutsideValidityError("air density must be positive and finite", parameter="air_density")
+    conditions = as_conditions(conditions, air_density)
+    tip_speed = conditions.tip_speed(rotor.radius)
     ctx = _context(rotor, model, stations, spacing, tip_loss, tolerance, max_iterations)
-    tip_speed = float(omega) * rotor.radius
     collective, climb_rate, lam_c = _operating_points(collective, climb_rate, tip_speed)
     raw = _solve(ctx, collective, lam_c)
     converged = raw["converged"]
@@ -751,7 +698,8 @@ def bemt_descent(
         profile_power_coefficient=raw["cp0"],
         inflow_ratio=raw["mean_inflow"],
         ct_over_sigma=ct / ctx.solidity,
-        **dimensional_totals(ct, cq, raw["cpi"], raw["cp0"], raw["cpc"], air_density, rotor.radius, tip_speed),
+        **dimensional_totals(ct, cq, raw["cpi"], raw["cp0"], raw["cpc"], conditions.air_density, rotor.radius,
+                             tip_speed),
         hover_induced_velocity=lam_h * tip_speed,  # Eq. (1.1.8)
         climb_ratio=curve.climb_ratio,
         net_inflow_ratio=net,

@@ -11,25 +11,20 @@ Validity: normal working state (C_T > 0 with λ > λ_c), attached flow (ᾱ belo
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from rotor_engine.airfoils.models import section_drag_coefficient, zero_lift_angle
+from rotor_engine.conditions import Conditions, as_conditions
 from rotor_engine.errors import ConvergenceError, OutsideValidityError, RotorEngineError, require
 from rotor_engine.inflow.momentum import dimensional_totals, momentum_inflow_ratio
+from rotor_engine.inflow.tip_loss import EFFECTIVE_RADIUS_MODELS as TIP_LOSS_MODELS  # this analysis's tip-loss models
+from rotor_engine.inflow.tip_loss import EffectiveRadiusTipLoss
 from rotor_engine.numerics.operating import as_float, broadcast, ones_like, positive_part, sqrt
+from rotor_engine.numerics.roots import illinois
 from rotor_engine.rotor import BladeMoments, Rotor, blade_moments
 
-#: Tip-loss models of uniform-inflow BET: name → (effective radius B(C_T, b), description).
-TIP_LOSS_MODELS: dict[str, tuple[Callable[[np.ndarray, int], np.ndarray], str]] = {
-    "none": (lambda ct, b: ones_like(ct), "no tip loss, B = 1"),
-    "betz": (
-        lambda ct, b: 1.0 - np.sqrt(2.0 * np.maximum(ct, 0.0)) / b,
-        "Betz effective radius B = 1 - sqrt(2 C_T)/b, notes §2.4 (lightly loaded rotors)",
-    ),
-}
 #: Largest collective magnitude the small-angle theory is trusted with [rad] (45°).
 MAX_COLLECTIVE = float(np.radians(45.0))
 #: Relative tolerance on C_T when the tip-loss factor depends on C_T [-].
@@ -105,45 +100,40 @@ def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: Bla
     if tip_model is TIP_LOSS_MODELS["none"][0]:
         return ct, lam, ones_like(ct), 0
 
+    last = {}
+
     def residual(c):
         tip = tip_model(c, rotor.blade_count)
         ct_tip, lam_tip = _thrust_coefficient(rotor, collective, lam_c, blade_moments(rotor, tip))
-        return ct_tip - c, tip, lam_tip
+        last.update(tip=tip, lam=lam_tip)
+        return ct_tip - c
 
-    a, fa = np.zeros_like(ct), np.maximum(ct, 0.0)  # F(0) = C_T(B = 1)
-    b = fa
-    fb, tip, lam = residual(b)
-    for iteration in range(1, TIP_LOSS_MAX_ITERATIONS + 1):
-        if np.all((np.abs(b - a) <= TIP_LOSS_TOLERANCE * np.abs(b)) | (fb == 0.0)):
-            return b + fb, lam, tip, iteration  # the thrust of the blade with tip loss B(b)
-        bracketed = fa * fb < 0.0
-        secant = b - fb * (b - a) / np.where(fb == fa, 1.0, fb - fa)
-        # Outside a bracket: the secant's extrapolation while |F| falls (fixed-point steps alone converge only
-        # linearly, slowly where dC_T(B(c))/dc is near 1), at most ten fixed-point steps long; else one step.
+    def toward_a_bracket(a, fa, b, fb, secant):
+        # the secant's extrapolation while |F| falls (fixed-point steps alone converge only linearly, slowly where
+        # dC_T(B(c))/dc is near 1), at most ten fixed-point steps long; else one fixed-point step c ← C_T(B(c))
         reach = 10.0 * np.abs(fb)
-        extrapolated = b + np.clip(secant - b, -reach, reach)
-        c = np.where(bracketed, secant, np.where(np.abs(fb) < np.abs(fa), extrapolated, b + fb))
-        fc, tip, lam = residual(c)
-        crossed = fc * fb < 0.0
-        keep = bracketed & ~crossed  # Illinois: keep the old end, halve its residual
-        a, fa = np.where(keep, a, b), np.where(keep, 0.5 * fa, fb)
-        b, fb = c, fc
-    residual_ct = float(np.max(np.abs(fb), initial=0.0))
-    raise ConvergenceError(
-        "tip-loss iteration did not converge", iterations=TIP_LOSS_MAX_ITERATIONS, residual=residual_ct
-    )
+        return np.where(np.abs(fb) < np.abs(fa), b + np.clip(secant - b, -reach, reach), b + fb)
+
+    start = np.maximum(ct, 0.0)  # F(0) = C_T(B = 1)
+    root = illinois(residual, np.zeros_like(ct), start, start, residual(start), rtol=TIP_LOSS_TOLERANCE,
+                    max_iterations=TIP_LOSS_MAX_ITERATIONS, together="all", search=toward_a_bracket)
+    evaluations = root.iterations + 1  # of C_T(B(c)), the start's included: at most TIP_LOSS_MAX_ITERATIONS
+    if evaluations > TIP_LOSS_MAX_ITERATIONS:
+        raise ConvergenceError("tip-loss iteration did not converge", iterations=TIP_LOSS_MAX_ITERATIONS,
+                               residual=float(np.max(root.residual, initial=0.0)))
+    return root.x + root.f_x, last["lam"], last["tip"], evaluations  # the thrust of the blade with tip loss B(b)
 
 
 def uniform_inflow_bet(
     rotor: Rotor,
-    omega: float,
-    air_density: float,
+    conditions: Conditions | float,
+    air_density: float | None = None,
     *,
     collective=None,
     thrust=None,
     thrust_coefficient=None,
     climb_rate=0.0,
-    tip_loss: str = "none",
+    tip_loss: EffectiveRadiusTipLoss = "none",
     induced_power_factor: float = 1.0,
 ) -> BladeElementResult:
     """Uniform-inflow blade element theory in hover and climb, Eqs. (2.1.14), (2.2.17)–(2.2.26), §2.3–2.4.
@@ -154,10 +144,8 @@ def uniform_inflow_bet(
     ----------
     rotor : Rotor
         Geometry; its airfoil's lift-curve slope and drag polynomial are used.
-    omega : float
-        Rotor speed Ω [rad/s].
-    air_density : float
-        ρ [kg/m^3].
+    conditions : Conditions
+        Rotor speed Ω and air density ρ; the older call passes Ω [rad/s] here and ρ [kg/m^3] as ``air_density``.
     collective : array_like, optional
         Blade pitch at 0.75R, θ_0.75 [rad] (the notes' θ0 for an untwisted blade).
     thrust : array_like, optional
@@ -167,10 +155,13 @@ def uniform_inflow_bet(
     climb_rate : array_like
         V_c [m/s], ≥ 0.
     tip_loss : {"none", "betz"}
-        Tip-loss model, see :data:`TIP_LOSS_MODELS`.
+        Tip-loss model, see :data:`rotor_engine.inflow.tip_loss.EFFECTIVE_RADIUS_MODELS`.
     induced_power_factor : float
         κ ≥ 1 on the induced power (FM keeps the ideal numerator, §2.2).
     """
+    conditions = as_conditions(conditions, air_density)
+    air_density = conditions.air_density
+    tip_speed = conditions.tip_speed(rotor.radius)
     given = [v is not None for v in (collective, thrust, thrust_coefficient)]
     if sum(given) != 1:
         raise RotorEngineError("give exactly one of collective, thrust, thrust_coefficient")
@@ -178,7 +169,6 @@ def uniform_inflow_bet(
         raise RotorEngineError(f"unknown tip-loss model {tip_loss!r}", parameter="tip_loss")
     if induced_power_factor < 1:
         raise OutsideValidityError("induced power factor must be >= 1", parameter="induced_power_factor")
-    tip_speed = omega * rotor.radius
     climb_rate = as_float(climb_rate)
     require(climb_rate >= 0, OutsideValidityError, "uniform BET here covers hover and climb (climb_rate >= 0)",
             parameter="climb_rate")

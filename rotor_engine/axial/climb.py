@@ -32,7 +32,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotor_engine.axial.blade_element import uniform_inflow_bet
-from rotor_engine.errors import OutsideValidityError, require
+from rotor_engine.conditions import Conditions, as_conditions
+from rotor_engine.errors import OutsideValidityError, RotorEngineError, require
 from rotor_engine.inflow.momentum import axial_momentum, hover_induced_velocity
 from rotor_engine.rotor import Rotor
 
@@ -137,7 +138,8 @@ def _climb_power_result(induced, climbing, profile, hover_induced, v, v_h, climb
 
 
 def climb_power_bet(
-    rotor: Rotor, omega: float, air_density: float, weight, climb_rate, induced_power_factor: float = 1.0,
+    rotor: Rotor, conditions: Conditions | float, air_density: float | None = None, weight=None, climb_rate=None,
+    induced_power_factor: float = 1.0,
 ) -> ClimbPowerResult:
     """Power against climb rate of a given rotor from uniform-inflow BET, Eqs. (2.2.17)–(2.2.26), §2.3.
 
@@ -148,10 +150,9 @@ def climb_power_bet(
     ----------
     rotor : Rotor
         Geometry and airfoil.
-    omega : float
-        Rotor speed Ω [rad/s].
-    air_density : float
-        ρ [kg/m^3].
+    conditions : Conditions
+        Rotor speed Ω and air density ρ; the older call passes Ω [rad/s] here and ρ [kg/m^3] as ``air_density``
+        (with a Conditions, give ``weight`` and ``climb_rate`` by name).
     weight : array_like
         T = W [N], > 0.
     climb_rate : array_like
@@ -163,11 +164,15 @@ def climb_power_bet(
     -------
     ClimbPowerResult
     """
+    conditions = as_conditions(conditions, air_density)
+    if weight is None or climb_rate is None:
+        raise RotorEngineError("give the weight and the climb rate", parameter="weight" if weight is None
+                               else "climb_rate")
     _check_kappa(induced_power_factor)
     weight, climb_rate = np.broadcast_arrays(np.asarray(weight, dtype=float), np.asarray(climb_rate, dtype=float))
-    climbing = uniform_inflow_bet(rotor, omega, air_density, thrust=weight, climb_rate=climb_rate,
+    climbing = uniform_inflow_bet(rotor, conditions, thrust=weight, climb_rate=climb_rate,
                                   induced_power_factor=induced_power_factor)
-    v_h = hover_induced_velocity(weight, rotor.disk_area, air_density)  # Eq. (1.1.8)
+    v_h = hover_induced_velocity(weight, rotor.disk_area, conditions.air_density)  # Eq. (1.1.8)
     return _climb_power_result(climbing.induced_power, climbing.climb_power, climbing.profile_power,
                                induced_power_factor * weight * v_h, climbing.induced_velocity, v_h, climb_rate)
 
@@ -255,9 +260,9 @@ def climb_rate_from_excess_power(
     (1.5, 2.0)
     """
     _check_kappa(induced_power_factor)
-    for name, value in (("rotor_radius", rotor_radius), ("air_density", air_density)):
-        if not value > 0:
-            raise OutsideValidityError(f"{name} must be positive", parameter=name)
+    if not rotor_radius > 0:
+        raise OutsideValidityError("rotor_radius must be positive", parameter="rotor_radius")
+    air_density = as_conditions(air_density).air_density
     weight, excess_power = np.broadcast_arrays(np.asarray(weight, dtype=float), np.asarray(excess_power, dtype=float))
     require(weight > 0, OutsideValidityError, "weight must be positive", parameter="weight")
     require(excess_power >= 0, OutsideValidityError,

@@ -11,17 +11,20 @@ import numpy as np
 
 from rotor_engine.airfoils.models import require_symmetric_linear_lift
 from rotor_engine.axial.blade_element import mean_stall_warnings
+from rotor_engine.conditions import Conditions, as_conditions
 from rotor_engine.errors import ConvergenceError, NoSolutionError, OutsideValidityError, RotorEngineError, require
 from rotor_engine.inflow.induced_velocity import (
     BALANCE_TOLERANCE,
     BISECTION_MAX_ITERATIONS,
     DEFAULT_MODEL,
+    InducedVelocityModelName,
     empirical_state_warnings,
     get_induced_velocity_model,
     induced_velocity_ratio,
     solve_net_inflow,
 )
 from rotor_engine.inflow.momentum import hover_induced_velocity
+from rotor_engine.numerics.roots import bisect
 from rotor_engine.rotor import BladeMoments, Rotor
 
 # --------------------------------------------------------------------------------------------------
@@ -29,14 +32,13 @@ from rotor_engine.rotor import BladeMoments, Rotor
 # --------------------------------------------------------------------------------------------------
 
 
-def _check_operation(rotor: Rotor, omega, air_density):
+def _check_operation(rotor: Rotor, conditions, air_density):
+    """The conditions (:func:`~rotor_engine.conditions.as_conditions`), ΩR [m/s] and ρA(ΩR)² [N], once the airfoil
+    passes (a symmetric linear lift)."""
     require_symmetric_linear_lift(rotor.airfoil, "uniform-inflow descent")
-    if not (np.ndim(omega) == 0 and omega > 0):
-        raise OutsideValidityError("rotor speed must be one positive number", parameter="omega")
-    if not (np.ndim(air_density) == 0 and air_density > 0):
-        raise OutsideValidityError("air density must be one positive number", parameter="air_density")
-    tip_speed = float(omega) * rotor.radius
-    return tip_speed, air_density * rotor.disk_area * tip_speed**2
+    conditions = as_conditions(conditions, air_density)
+    tip_speed = conditions.tip_speed(rotor.radius)
+    return conditions, tip_speed, conditions.air_density * rotor.disk_area * tip_speed**2
 
 
 def _profile(rotor: Rotor, k: BladeMoments, ct):
@@ -87,7 +89,8 @@ class DescentBladeElementResult:
 
 
 def descent_bet(
-    rotor: Rotor, omega: float, air_density: float, *, collective, climb_rate, model: str = DEFAULT_MODEL
+    rotor: Rotor, conditions: Conditions | float, air_density: float | None = None, *, collective, climb_rate,
+    model: InducedVelocityModelName = DEFAULT_MODEL,
 ) -> DescentBladeElementResult:
     """Uniform-inflow BET in any axial state for a given collective and climb rate, §2.1–2.2, §2.6.
 
@@ -107,10 +110,8 @@ def descent_bet(
     ----------
     rotor : Rotor
         Geometry; its airfoil's lift-curve slope and drag polynomial are used.
-    omega : float
-        Ω [rad/s].
-    air_density : float
-        ρ [kg/m^3].
+    conditions : Conditions
+        Rotor speed Ω and air density ρ; the older call passes Ω [rad/s] here and ρ [kg/m^3] as ``air_density``.
     collective : array_like
         θ_0.75 [rad].
     climb_rate : array_like
@@ -130,7 +131,7 @@ def descent_bet(
         If the equilibrium falls in a jump of the model's curve.
     """
     record = get_induced_velocity_model(model)
-    tip_speed, dynamic = _check_operation(rotor, omega, air_density)
+    _, tip_speed, dynamic = _check_operation(rotor, conditions, air_density)
     collective, climb_rate = np.broadcast_arrays(
         np.asarray(collective, dtype=float), np.asarray(climb_rate, dtype=float))
     require(np.isfinite(collective) & np.isfinite(climb_rate), OutsideValidityError,
@@ -151,14 +152,11 @@ def descent_bet(
     def residual(mu):
         return k1 - k2 * inflow(mu) - 2.0 * mu**2  # BET thrust − momentum thrust, C_T = 2λ_h²
 
-    lower, upper = np.zeros_like(f0), np.sqrt(0.5 * f0)
-    for iteration in range(1, BISECTION_MAX_ITERATIONS + 1):  # vectorised over points
-        middle = 0.5 * (lower + upper)
-        positive = residual(middle) > 0
-        lower, upper = np.where(positive, middle, lower), np.where(positive, upper, middle)
-        if np.all(upper - lower <= 4.0 * np.finfo(float).eps * upper):
-            break
-    else:
+    # bisection in μ from μ → 0, where the residual is f0 > 0 (not evaluated there: x = λ_c/μ), vectorised over points
+    root = bisect(residual, np.zeros_like(f0), np.sqrt(0.5 * f0), f_lower=f0, rtol=4.0 * np.finfo(float).eps,
+                  max_iterations=BISECTION_MAX_ITERATIONS)
+    lower, upper = root.bracket
+    if not root.converged.all():
         raise ConvergenceError("descent BET bisection did not converge", iterations=BISECTION_MAX_ITERATIONS,
                                residual=float(np.max((upper - lower) / upper, initial=0.0)))
     residual_lower = np.where(lower > 0, residual(np.where(lower > 0, lower, upper)), f0)
@@ -206,7 +204,7 @@ def descent_bet(
         momentum_valid=curve.momentum_valid,
         solidity=rotor.solidity,
         model=record.name,
-        iterations=iteration,
+        iterations=root.iterations,
         warnings=tuple(warnings),
     )
 
@@ -251,7 +249,8 @@ class VerticalEnvelopeResult:
 
 
 def vertical_envelope(
-    rotor: Rotor, omega: float, air_density: float, weight: float, climb_rates, model: str = DEFAULT_MODEL
+    rotor: Rotor, conditions: Conditions | float, air_density: float | None = None, weight: float | None = None,
+    climb_rates=None, model: InducedVelocityModelName = DEFAULT_MODEL,
 ) -> VerticalEnvelopeResult:
     """Collective and power over the vertical-flight envelope at T = W, §2.2, §2.3, §2.5.3, §2.6.
 
@@ -264,10 +263,8 @@ def vertical_envelope(
     ----------
     rotor : Rotor
         Geometry and airfoil.
-    omega : float
-        Ω [rad/s].
-    air_density : float
-        ρ [kg/m^3].
+    conditions : Conditions
+        Rotor speed Ω and air density ρ; the older call passes Ω [rad/s] here and ρ [kg/m^3] as ``air_density``.
     weight : float
         W = T [N], > 0.
     climb_rates : array_like
@@ -279,15 +276,17 @@ def vertical_envelope(
     -------
     VerticalEnvelopeResult
     """
-    tip_speed, dynamic = _check_operation(rotor, omega, air_density)
-    if not (np.ndim(weight) == 0 and weight > 0):
+    conditions, tip_speed, dynamic = _check_operation(rotor, conditions, air_density)
+    if not (weight is not None and np.ndim(weight) == 0 and weight > 0):
         raise OutsideValidityError("weight must be one positive number", parameter="weight")
+    if climb_rates is None:
+        raise RotorEngineError("give the climb rates", parameter="climb_rates")
     climb_rates = np.asarray(climb_rates, dtype=float)
     require(np.isfinite(climb_rates), OutsideValidityError, "climb rates must be finite", parameter="climb_rates")
     a = rotor.airfoil.lift_curve_slope
     k = rotor.moments
     ct = weight / dynamic  # C_T definition
-    v_h = float(hover_induced_velocity(weight, rotor.disk_area, air_density))  # Eq. (1.1.8)
+    v_h = float(hover_induced_velocity(weight, rotor.disk_area, conditions.air_density))  # Eq. (1.1.8)
     curve = induced_velocity_ratio(climb_rates / v_h, model)
     v = curve.induced_velocity_ratio * v_h
     lam = (climb_rates + v) / tip_speed
@@ -395,13 +394,13 @@ class PartialPowerDescentResult:
 
 def partial_power_descent(
     rotor: Rotor,
-    omega: float,
-    air_density: float,
-    weight: float,
+    conditions: Conditions | float,
+    air_density: float | None = None,
+    weight: float | None = None,
     *,
     power: float | None = None,
     torque_coefficient: float | None = None,
-    model: str = DEFAULT_MODEL,
+    model: InducedVelocityModelName = DEFAULT_MODEL,
 ) -> PartialPowerDescentResult:
     """Axial equilibria at partial power, §2.6.1: λ = (C_Q − C_Q0)/C_T, then x + v(x)/v_h = λ/√(C_T/2).
 
@@ -415,10 +414,8 @@ def partial_power_descent(
     ----------
     rotor : Rotor
         Geometry and airfoil.
-    omega : float
-        Ω [rad/s].
-    air_density : float
-        ρ [kg/m^3].
+    conditions : Conditions
+        Rotor speed Ω and air density ρ; the older call passes Ω [rad/s] here and ρ [kg/m^3] as ``air_density``.
     weight : float
         W = T [N], > 0.
     power : float, optional
@@ -433,8 +430,8 @@ def partial_power_descent(
     PartialPowerDescentResult
     """
     record = get_induced_velocity_model(model)
-    tip_speed, dynamic = _check_operation(rotor, omega, air_density)
-    if not (np.ndim(weight) == 0 and weight > 0):
+    _, tip_speed, dynamic = _check_operation(rotor, conditions, air_density)
+    if not (weight is not None and np.ndim(weight) == 0 and weight > 0):
         raise OutsideValidityError("weight must be one positive number", parameter="weight")
     if (power is None) == (torque_coefficient is None):
         raise RotorEngineError("give exactly one of power, torque_coefficient")

@@ -33,6 +33,7 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from rotor_engine.airfoils.models import Airfoil, LinearAirfoil
+from rotor_engine.conditions import as_conditions
 from rotor_engine.errors import OutsideValidityError, RotorEngineError, require
 from rotor_engine.inflow.momentum import dimensional_totals
 from rotor_engine.rotor import REFERENCE_STATION, Rotor, Tabulated
@@ -243,9 +244,10 @@ def optimum_rotor(
         raise RotorEngineError("give at most one of design_lift_coefficient, design_angle_of_attack")
     if int(blade_count) != blade_count or blade_count < 1:
         raise OutsideValidityError("blade count must be a positive integer", parameter="blade_count")
-    for name, value in (("rotor_radius", rotor_radius), ("tip_speed", tip_speed), ("air_density", air_density)):
+    for name, value in (("rotor_radius", rotor_radius), ("tip_speed", tip_speed)):
         if not value > 0:
             raise OutsideValidityError(f"{name} must be positive", parameter=name)
+    air_density = as_conditions(air_density).air_density
     if not 0.0 < root_cutout < REFERENCE_STATION:
         raise OutsideValidityError(
             "the optimum rotor needs a root cut-out 0 < x0 < 0.75: its chord c_t/x and pitch "

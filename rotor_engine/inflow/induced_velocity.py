@@ -33,6 +33,7 @@ from typing import Literal
 import numpy as np
 from scipy.optimize import brentq
 
+from rotor_engine.conditions import as_conditions
 from rotor_engine.errors import OutsideValidityError, RotorEngineError, require
 from rotor_engine.inflow.momentum import (
     MomentumResult,
@@ -436,8 +437,7 @@ def _check_disk(thrust, rotor_radius, air_density):
     require(thrust > 0, OutsideValidityError, "thrust must be positive", parameter="thrust")
     if not rotor_radius > 0:
         raise OutsideValidityError("rotor radius must be positive", parameter="rotor_radius")
-    if not air_density > 0:
-        raise OutsideValidityError("air density must be positive", parameter="air_density")
+    as_conditions(air_density)
     return thrust, np.pi * rotor_radius**2
 
 

@@ -6,6 +6,7 @@ or the engine's separately derived uniform-inflow BET.
 """
 
 from dataclasses import dataclass
+from typing import get_args
 
 import numpy as np
 import pytest
@@ -14,7 +15,7 @@ from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 from rotor_engine.airfoils.models import LinearAirfoil
-from rotor_engine.axial.bemt import STATION_SPACINGS, TIP_LOSS_MODELS, bemt, bemt_trim
+from rotor_engine.axial.bemt import STATION_SPACINGS, TIP_LOSS_MODELS, FailureMode, bemt, bemt_trim
 from rotor_engine.axial.blade_element import uniform_inflow_bet
 from rotor_engine.errors import ConvergenceError, NoSolutionError, OutsideValidityError, RotorEngineError
 from rotor_engine.rotor import Linear, Rotor, linear_twist, tapered_chord
@@ -418,6 +419,19 @@ def test_unknown_options_are_refused(option, value):
 def test_registries_list_the_documented_models():
     assert set(TIP_LOSS_MODELS) == {"prandtl", "none"}
     assert set(STATION_SPACINGS) == {"uniform", "cosine"}
+    assert get_args(FailureMode) == ("raise", "flag")
+    with pytest.raises(RotorEngineError) as info:
+        bemt(make_rotor(), OMEGA, RHO, collective=0.1, on_failure="warn")
+    assert info.value.parameter == "on_failure"
+
+
+def test_a_single_point_shares_the_rotors_read_only_station_arrays():
+    rotor = make_rotor()
+    first, second = (bemt(rotor, OMEGA, RHO, collective=c) for c in (0.1, 0.15))
+    assert np.shares_memory(first.stations.x, second.stations.x) and not first.stations.x.flags.writeable
+    assert not first.stations.weight.flags.writeable
+    sweep = bemt(rotor, OMEGA, RHO, collective=[0.1, 0.15])
+    np.testing.assert_array_equal(sweep.stations.x[1], first.stations.x[0])
 
 
 def test_zero_pitch_station_and_negative_tip_pitch_stay_finite():

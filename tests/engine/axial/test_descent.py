@@ -499,3 +499,7 @@ def test_induced_power_factor_not_applied_twice_in_the_empirical_region():
     r = axial_flight([1e4, 1e4], 4.0, 1.225, [1e-9, -1e-9], "johnson_quartic", induced_power_factor=1.15)
     hover = 1.15 * 1e4 * r.states.hover_induced_velocity[0]
     np.testing.assert_allclose(r.performance.induced_power, hover, rtol=1e-6)
+
+
+def test_the_model_literal_is_the_registrys_keys():
+    assert typing.get_args(induced_velocity.InducedVelocityModelName) == tuple(induced_velocity.INDUCED_VELOCITY_MODELS)

@@ -12,13 +12,20 @@ Verification sources and tolerances:
   limit at z/R = 1e4 within 1e-8.
 """
 
+from typing import get_args
+
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
 from rotor_engine.errors import OutsideValidityError, RotorEngineError
-from rotor_engine.inflow.ground_effect import GROUND_EFFECT_MODELS, ground_effect, torque_coefficient_in_ground_effect
+from rotor_engine.inflow.ground_effect import (
+    GROUND_EFFECT_MODELS,
+    GroundEffectModel,
+    ground_effect,
+    torque_coefficient_in_ground_effect,
+)
 
 
 def test_cheeseman_bennett_hover_at_one_radius():
@@ -139,3 +146,7 @@ def test_property_cheeseman_bennett_ratios_bounded(height_ratio, speed_ratio):
     result = ground_effect(1.0, height_ratio, forward_speed=speed_ratio, induced_velocity=1.0)
     assert 1.0 <= result.thrust_ratio <= 4.0 / 3.0 + 1e-12
     assert result.power_ratio == pytest.approx(result.thrust_ratio**-1.5, rel=1e-12)
+
+
+def test_the_model_literal_is_the_registrys_keys():
+    assert get_args(GroundEffectModel) == tuple(GROUND_EFFECT_MODELS)
