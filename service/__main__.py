@@ -3,6 +3,9 @@
 Graceful shutdown: the first SIGTERM (or SIGINT) starts a drain of ``ROTOR_DRAIN_SECONDS``: /readyz answers 503
 and every response carries ``Connection: close``, so clients finish the requests they have sent and open no
 more on this process; then uvicorn stops, giving requests still running ``ROTOR_GRACEFUL_SHUTDOWN_SECONDS``.
+
+With ``ROTOR_WORKERS`` above 1 the workers keep their metrics in a fresh ``PROMETHEUS_MULTIPROC_DIR``, created
+before they start and removed when the server stops, so /metrics counts the requests of every worker.
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ import uvicorn
 from fastapi import FastAPI
 
 from .config import Settings, get_settings
+from .http.metrics import multiprocess_directory
 from .main import create_app
 
 
@@ -44,7 +48,8 @@ def serve(settings: Settings) -> None:
         "access_log": False,
     }  # the app logs every request as JSON with its request id
     if settings.workers > 1:  # the process supervisor handles signals itself: no drain phase
-        uvicorn.run("service.main:create_app", factory=True, workers=settings.workers, **common)
+        with multiprocess_directory():  # every worker's metrics, added up by whichever worker /metrics reaches
+            uvicorn.run("service.main:create_app", factory=True, workers=settings.workers, **common)
         return
     app = create_app(settings)
     DrainingServer(uvicorn.Config(app, **common), app, settings.drain_seconds).run()

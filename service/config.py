@@ -40,6 +40,10 @@ class Settings(BaseSettings):
     rotor_cache_bytes: int = Field(
         67_108_864, ge=0, description="Most bytes the cached rotors may hold (their tables and keys, estimated)."
     )
+    lean_routes: bool = Field(
+        True,
+        description="Serve the API with the lean route handler (service/http/routing.py); false: FastAPI's own.",
+    )
     cors_origins: list[str] = Field(default_factory=list, description="Origins allowed by CORS.")
     log_level: Literal["DEBUG", "INFO", "WARNING", "ERROR"] = "INFO"
     workers: int = Field(1, ge=1, description="Uvicorn worker processes.")

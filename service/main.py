@@ -15,8 +15,9 @@ from . import units
 from .config import Settings, get_settings
 from .errors import install_handlers
 from .examples import add_to_openapi
-from .http.middleware import BodyGuardMiddleware, Lifecycle, Metrics, RequestContextMiddleware
-from .http.routing import operation_id
+from .http.metrics import Metrics
+from .http.middleware import BodyGuardMiddleware, Lifecycle, RequestContextMiddleware
+from .http.routing import fastapi_route, operation_id
 from .rotor_cache import RotorCache
 from .routers import airfoils, axial, descent, design, ground_effect, health
 
@@ -72,12 +73,13 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install_handlers(app)
     # The routes join the app's own list (FastAPI matches an included router's routes twice per request), ahead of
     # the documentation routes: the router tries its routes in turn, and the API's are the ones asked for most.
-    app.router.routes[:0] = [
+    routes = [
         route
         for router in (health.router, axial.router, descent.router, ground_effect.router, design.router,
                        airfoils.router)
         for route in router.routes
     ]
+    app.router.routes[:0] = routes if settings.lean_routes else [fastapi_route(route) for route in routes]
     app.add_middleware(BodyGuardMiddleware, max_body_bytes=settings.max_body_bytes)
     if settings.cors_origins:
         app.add_middleware(

@@ -1,23 +1,18 @@
-"""Pure ASGI middleware: request id, JSON access log, Prometheus metrics, body size and content type."""
+"""Pure ASGI middleware: request id, JSON access log, request metrics, body size and content type."""
 
 from __future__ import annotations
 
-import bisect
-import itertools
 import logging
 import os
-import random
 import re
 import time
 from dataclasses import dataclass
 
-from prometheus_client import CollectorRegistry
-from prometheus_client import metrics as prometheus_metrics
-from prometheus_client.core import CounterMetricFamily, HistogramMetricFamily
 from starlette.requests import Request
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from ..errors import FieldProblem, problem_response
+from .metrics import Metrics
 
 logger = logging.getLogger("rotor_service.access")
 _SAFE_REQUEST_ID = re.compile(r"^[A-Za-z0-9._:-]{1,128}$")
@@ -33,67 +28,11 @@ class Lifecycle:
     draining: bool = False
 
 
-class Metrics:
-    """Request counts and latency histograms by method, route and status, in the app's own registry (no
-    process-global state).
-
-    The middleware records every request on the event loop into plain dicts; a collector turns them into
-    Prometheus metric families when /metrics is scraped. (prometheus_client's own metric objects take a lock per
-    increment, three per request.)"""
-
-    BUCKETS = (0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 1, 2.5, 10)  # upper bounds [s]
-
-    def __init__(self) -> None:
-        self._counts: dict[tuple[str, str, str], int] = {}
-        self._latency: dict[tuple[str, str], list[float]] = {}  # per bucket and +Inf: count; then the sum [s]
-        self._created: dict[tuple, float] = {}  # when each label set was first seen (the _created series) [s]
-        self.registry = CollectorRegistry()
-        self.registry.register(self)
-
-    def record(self, method: str, route: str, status: str, seconds: float) -> None:
-        """Count the request and observe its latency [s]."""
-        key = (method, route, status)
-        count = self._counts.get(key)
-        if count is None:
-            self._created[key] = time.time()
-        self._counts[key] = (count or 0) + 1
-        histogram = self._latency.get(key[:2])
-        if histogram is None:
-            histogram = self._latency[key[:2]] = [0] * (len(self.BUCKETS) + 1) + [0.0]
-            self._created[key[:2]] = time.time()
-        histogram[bisect.bisect_left(self.BUCKETS, seconds)] += 1  # the first bucket with seconds <= bound
-        histogram[-1] += seconds
-
-    def collect(self):
-        """The metric families, for the registry (prometheus_client's Collector protocol)."""
-        requests = CounterMetricFamily(
-            "rotor_http_requests", "HTTP requests answered", labels=["method", "route", "status"]
-        )
-        created = getattr(prometheus_metrics, "_use_created", True)  # as prometheus_client's own metrics decide:
-        # PROMETHEUS_DISABLE_CREATED_SERIES, or disable_created_metrics()
-        for labels, count in list(self._counts.items()):
-            requests.add_metric(labels, count, created=self._created[labels] if created else None)
-        latency = HistogramMetricFamily(
-            "rotor_http_request_duration_seconds", "Time to answer a request [s]", labels=["method", "route"]
-        )
-        bounds = [*(str(float(b)) for b in self.BUCKETS), "+Inf"]
-        for labels, histogram in list(self._latency.items()):
-            cumulative = list(itertools.accumulate(histogram[:-1]))
-            latency.add_metric(labels, list(zip(bounds, cumulative, strict=True)), histogram[-1])
-            if created:
-                latency.add_sample(f"{latency.name}_created", dict(zip(("method", "route"), labels, strict=True)),
-                                   self._created[labels])
-        return [requests, latency]
-
-
 class RequestContextMiddleware:
     """Assigns a request id, times the request, logs it as JSON and records the metrics."""
 
     def __init__(self, app: ASGIApp, metrics: Metrics, lifecycle: Lifecycle) -> None:
         self.app, self.metrics, self.lifecycle = app, metrics, lifecycle
-        # Request ids: 128 random bits each, from a generator seeded by the OS (os.urandom per request is a system
-        # call; uuid4 makes one). Not secrets, and not sequential: they do not reveal the request volume.
-        self._ids = random.Random(os.urandom(32))
 
     def _request_id(self, headers: list[tuple[bytes, bytes]]) -> str:
         """The client's X-Request-ID (the last one, if repeated) when it is safe to echo, else a new id."""
@@ -103,7 +42,7 @@ class RequestContextMiddleware:
                 incoming = value
         if incoming is not None and _SAFE_REQUEST_ID.match(text := incoming.decode("latin-1")):
             return text
-        return f"{self._ids.getrandbits(128):032x}"
+        return os.urandom(16).hex()  # 128 bits from the OS, uuid4's randomness: no id reveals another or the volume
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":

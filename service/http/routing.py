@@ -11,6 +11,10 @@ What a client can tell apart from FastAPI's handler: bodies must be UTF-8 (RFC 8
 ignored), where ``json.loads`` also guessed UTF-16 and UTF-32; JSON nested deeper than pydantic-core's 200 levels
 is a 400 rather than a 422; a malformed body's reason is pydantic's ("Invalid JSON: ... at line 1 column 9"); and
 a path with a trailing newline (``/livez%0A``) is a 404, where Starlette's ``^/livez$`` also matched it.
+
+The handler stands in for part of FastAPI's own, which its minor releases change: ``pyproject.toml`` pins FastAPI
+to the minor release the tests compare it with, and ``ROTOR_LEAN_ROUTES=false`` serves every route with FastAPI's
+handler instead (``fastapi_route``).
 """
 
 from __future__ import annotations
@@ -28,8 +32,7 @@ from fastapi.params import Query
 from fastapi.routing import APIRoute
 from pydantic import BaseModel, TypeAdapter, ValidationError
 from pydantic_core import PydanticUndefined
-from starlette._utils import get_route_path
-from starlette.routing import Match
+from starlette.routing import BaseRoute, Match
 from starlette.types import Scope
 
 from ..errors import PROBLEM_RESPONSES
@@ -87,6 +90,17 @@ def _is_list(annotation: Any) -> bool:
     return origin in (list, set, tuple) or any(_is_list(arg) for arg in typing.get_args(annotation))
 
 
+def route_path(scope: Scope) -> str:
+    """The path the app's routes see: the request path less the ``root_path`` it is mounted at. A copy of
+    Starlette's ``get_route_path``, which lives in a private module (a test checks that the two agree)."""
+    path, root_path = scope["path"], scope.get("root_path", "")
+    if not root_path or not path.startswith(root_path):
+        return path
+    if path == root_path:
+        return ""
+    return path[len(root_path):] if path[len(root_path)] == "/" else path
+
+
 def _located(error: ValidationError, prefix: tuple[str | int, ...]) -> list[dict[str, Any]]:
     return [{**e, "loc": (*prefix, *e["loc"])} for e in error.errors(include_url=False)]
 
@@ -99,7 +113,7 @@ class ModelRoute(APIRoute):
     def matches(self, scope: Scope) -> tuple[Match, Scope]:
         """As ``APIRoute.matches``, with a string comparison first for a path without parameters: the app's router
         tries its routes in turn, and the full match (a regular expression) costs about a microsecond a route."""
-        if not self.param_convertors and scope["type"] == "http" and get_route_path(scope) != self.path:
+        if not self.param_convertors and scope["type"] == "http" and route_path(scope) != self.path:
             return Match.NONE, {}
         return super().matches(scope)
 
@@ -142,6 +156,17 @@ class ModelRoute(APIRoute):
             return Response(serialise(result), status_code=status_code, media_type="application/json")
 
         return handler
+
+
+_ROUTE_SETTINGS = tuple(inspect.signature(APIRoute).parameters)[2:]  # what follows path and endpoint
+
+
+def fastapi_route(route: BaseRoute) -> BaseRoute:
+    """A lean route rebuilt as FastAPI's own ``APIRoute`` with the same settings (so the same OpenAPI operation),
+    served by FastAPI's handler; any other route as it is."""
+    if not isinstance(route, ModelRoute):
+        return route
+    return APIRoute(route.path, route.endpoint, **{name: getattr(route, name) for name in _ROUTE_SETTINGS})
 
 
 def operation_id(route: APIRoute) -> str:

@@ -141,42 +141,6 @@ async def test_generated_request_ids_are_distinct_and_differ_between_apps(app, c
         assert (await c.get("/livez")).headers["x-request-id"] not in ids  # another process or app instance
 
 
-def test_metrics_expose_what_prometheus_clients_own_metrics_would():
-    """The collector's counts and histograms against prometheus_client's Counter and Histogram fed the same
-    requests (the reference implementation of the exposition semantics: buckets count observations <= le)."""
-    import prometheus_client
-    from prometheus_client import CollectorRegistry, Counter, Histogram
-
-    from service.http.middleware import Metrics
-
-    observed = [("POST", "/v1/a", "200", s) for s in (0.0003, 0.0005, 0.0007, 0.3, 2.5, 20.0)]
-    observed += [("POST", "/v1/a", "422", 0.002), ("GET", "/livez", "200", 0.0001)]
-    ours, registry = Metrics(), CollectorRegistry()
-    counter = Counter("rotor_http_requests", "", ["method", "route", "status"], registry=registry)
-    histogram = Histogram("rotor_http_request_duration_seconds", "", ["method", "route"], registry=registry,
-                          buckets=Metrics.BUCKETS)
-    for method, route, status, seconds in observed:
-        ours.record(method, route, status, seconds)
-        counter.labels(method, route, status).inc()
-        histogram.labels(method, route).observe(seconds)
-
-    def samples(reg, created: bool):  # the _created series: times of the first observation, ms apart here
-        return {(s.name, tuple(sorted(s.labels.items()))): s.value for family in reg.collect()
-                for s in family.samples if s.name.endswith("_created") == created}
-
-    assert samples(ours.registry, False) == pytest.approx(samples(registry, False), rel=1e-12)
-    assert samples(ours.registry, True) == pytest.approx(samples(registry, True), abs=5.0)
-    assert len(samples(registry, False)) + len(samples(registry, True)) == 2 * 3 + 2 * (len(Metrics.BUCKETS) + 4)
-    ordered = [s.name for family in registry.collect() for s in family.samples]
-    assert [s.name for family in ours.registry.collect() for s in family.samples] == ordered
-    prometheus_client.disable_created_metrics()  # PROMETHEUS_DISABLE_CREATED_SERIES: both leave _created out
-    try:
-        assert samples(ours.registry, True) == samples(registry, True) == {}
-        assert samples(ours.registry, False) == pytest.approx(samples(registry, False), rel=1e-12)
-    finally:
-        prometheus_client.enable_created_metrics()
-
-
 @pytest.mark.parametrize("path", ["/v1/axial/blade-element", "/v1/axial/bemt"])
 async def test_a_one_point_sweep_answers_in_lists_and_a_number_in_numbers(client, path):
     """A list is a sweep whatever its length: per-point fields come back as lists of the same length."""

@@ -2,19 +2,24 @@
 
 The reference is the same app with every route rebuilt as FastAPI's own ``APIRoute`` (json.loads, dependency
 solving, response re-validation and encoding) and the rotor cache off. For every example request of the
-OpenAPI document the two must give the same status and the same JSON; for malformed requests, the same status
-and the same offending fields. The rotor cache must hand back a rotor only for an identical rotor block and
-airfoils map.
+OpenAPI document the app must give the reference's status and JSON, with the lean routes on and off
+(``ROTOR_LEAN_ROUTES``); for malformed requests, the same status and the same offending fields. The rotor cache
+must hand back a rotor only for an identical rotor block and airfoils map.
 """
+
+import pathlib
+import tomllib
+from importlib.metadata import version
 
 import httpx
 import pytest
 from fastapi.routing import APIRoute
+from packaging.requirements import Requirement
 from starlette.routing import Match
 
 from service.config import Settings
 from service.examples import EXAMPLES, ROTOR
-from service.http.routing import ModelRoute, _plan
+from service.http.routing import ModelRoute, _plan, route_path
 from service.main import create_app
 from service.rotor_cache import RotorCache
 from service.schemas.axial import BladeElementRequest
@@ -43,14 +48,52 @@ async def reference(settings):
         yield c
 
 
+@pytest.fixture(params=[True, False], ids=["lean", "fastapi-handler"])
+async def served(request, settings):
+    """A client of the app with the lean routes on, then off (``ROTOR_LEAN_ROUTES=false``)."""
+    app = create_app(settings.model_copy(update={"lean_routes": request.param}))
+    assert any(isinstance(r, ModelRoute) for r in app.router.routes) is request.param
+    async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://testserver") as c:
+        yield c
+
+
+def test_fastapi_is_pinned_to_the_minor_release_the_lean_handler_is_tested_with():
+    """The lean handler stands in for part of FastAPI's, which minor releases change: the installed FastAPI must
+    satisfy the pin, and the pin must allow a single minor release."""
+    project = tomllib.loads((pathlib.Path(__file__).parents[2] / "pyproject.toml").read_text())["project"]
+    (pin,) = [Requirement(r) for r in project["dependencies"] if Requirement(r).name == "fastapi"]
+    installed = version("fastapi")
+    major, minor = map(int, installed.split(".")[:2])
+    assert pin.specifier.contains(installed)
+    assert not any(pin.specifier.contains(f"{major}.{other}.0") for other in (minor - 1, minor + 1))
+
+
+def test_route_paths_agree_with_starlettes():
+    """``route_path`` copies Starlette's private ``get_route_path``: the two agree on every kind of mount."""
+    from starlette._utils import get_route_path
+
+    paths = ["/", "", "/v1/axial/momentum", "/api", "/api/", "/api/v1/axial/momentum", "/apiv1", "/api//x"]
+    for path in paths:
+        for root_path in (None, "", "/", "/api", "/api/", "/ap", "/other"):
+            scope = {"type": "http", "path": path} | ({} if root_path is None else {"root_path": root_path})
+            assert route_path(scope) == get_route_path(scope), scope
+
+
+async def test_without_lean_routes_the_openapi_document_is_the_same(settings):
+    lean, plain = (create_app(settings.model_copy(update={"lean_routes": on})) for on in (True, False))
+    assert not any(isinstance(r, ModelRoute) for r in plain.router.routes)
+    assert [r.path for r in plain.router.routes] == [r.path for r in lean.router.routes]
+    assert plain.openapi() == lean.openapi()
+
+
 def test_every_api_operation_takes_the_lean_path(app):
     lean = {r.path for r in app.router.routes if isinstance(r, ModelRoute) and _plan(r.endpoint) is not None}
     assert {path.split("?")[0] for _, path, _ in EXAMPLES} <= lean
 
 
 @pytest.mark.parametrize(("method", "path", "body"), EXAMPLES, ids=[f"{m} {p}" for m, p, _ in EXAMPLES])
-async def test_examples_answer_as_fastapis_own_handler(client, reference, method, path, body):
-    ours = await client.request(method, path, json=body)
+async def test_examples_answer_as_fastapis_own_handler(served, reference, method, path, body):
+    ours = await served.request(method, path, json=body)
     theirs = await reference.request(method, path, json=body)
     assert ours.status_code == theirs.status_code == 200, ours.text
     assert ours.headers["content-type"] == theirs.headers["content-type"]
@@ -74,8 +117,8 @@ MALFORMED = [
 
 
 @pytest.mark.parametrize(("method", "path", "body"), MALFORMED)
-async def test_malformed_requests_name_the_same_fields(client, reference, method, path, body):
-    ours = await client.request(method, path, json=body)
+async def test_malformed_requests_name_the_same_fields(served, reference, method, path, body):
+    ours = await served.request(method, path, json=body)
     theirs = await reference.request(method, path, json=body)
     assert ours.status_code == theirs.status_code
     assert 400 <= ours.status_code < 500
@@ -101,8 +144,8 @@ async def test_bodies_are_utf8_and_a_byte_order_mark_is_ignored(client):
     assert_problem(utf16, 400, "body")
 
 
-async def test_empty_body_is_the_missing_body(client, reference):
-    ours = await client.post("/v1/axial/blade-element", content=b"", headers={"content-type": "application/json"})
+async def test_empty_body_is_the_missing_body(served, reference):
+    ours = await served.post("/v1/axial/blade-element", content=b"", headers={"content-type": "application/json"})
     theirs = await reference.post("/v1/axial/blade-element", content=b"", headers={"content-type": "application/json"})
     assert ours.status_code == theirs.status_code == 422
     assert ours.json()["errors"] == theirs.json()["errors"] == [{"field": "body", "reason": "Field required"}]
