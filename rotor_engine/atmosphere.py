@@ -1,8 +1,8 @@
 """Air properties for rotor analyses.
 
-Density either given directly or from the ICAO 1993 standard atmosphere (``ambiance``, geometric
-altitude) with an ISA temperature offset at constant pressure. The density altitude is the ISA altitude
-that has the same density.
+Density either given directly (optionally with a temperature or a speed of sound) or from the ICAO 1993
+standard atmosphere (``ambiance``, geometric altitude) with an ISA temperature offset at constant pressure. The
+density altitude is the ISA altitude that has the same density.
 
 ``ambiance`` costs a few milliseconds per scalar evaluation, so :func:`isa` and :func:`density_altitude`
 are memoised: pure functions of their arguments returning immutable results, so the cache changes
@@ -82,17 +82,35 @@ def density_altitude(air_density: float) -> float | None:
     return float(Atmosphere.from_density(air_density).h[0])
 
 
-def from_density(air_density: float) -> AirState:
-    """Air state when only the density is known.
+def from_density(air_density: float, temperature: float | None = None, speed_of_sound: float | None = None) -> AirState:
+    """Air state from a density and, optionally, a static temperature or a speed of sound (dry air, an ideal
+    gas: a² = γRT, p = ρRT); with neither, the temperature, pressure and speed of sound are unknown (None).
 
     Parameters
     ----------
     air_density : float
         Air density [kg/m^3], > 0.
+    temperature : float, optional
+        Static temperature [K], > 0.
+    speed_of_sound : float, optional
+        Speed of sound [m/s], > 0; give temperature or speed_of_sound, not both.
     """
     if not air_density > 0:
         raise OutsideValidityError("air density must be positive", parameter="air_density")
-    return AirState(air_density, None, None, None, density_altitude(air_density))
+    if temperature is not None and speed_of_sound is not None:
+        raise OutsideValidityError("give the temperature or the speed of sound, not both", parameter="temperature")
+    if speed_of_sound is not None:
+        if not speed_of_sound > 0:
+            raise OutsideValidityError("speed of sound must be positive", parameter="speed_of_sound")
+        temperature = speed_of_sound**2 / (HEAT_CAPACITY_RATIO * GAS_CONSTANT_AIR)
+    if temperature is None:
+        return AirState(air_density, None, None, None, density_altitude(air_density))
+    if not temperature > 0:
+        raise OutsideValidityError("temperature must be positive", parameter="temperature")
+    if speed_of_sound is None:
+        speed_of_sound = float(np.sqrt(HEAT_CAPACITY_RATIO * GAS_CONSTANT_AIR * temperature))
+    pressure = air_density * GAS_CONSTANT_AIR * temperature
+    return AirState(air_density, temperature, pressure, speed_of_sound, density_altitude(air_density))
 
 
 @lru_cache(maxsize=4096)

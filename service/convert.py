@@ -25,7 +25,7 @@ def air_state(spec: AtmosphereSpec | None) -> atmosphere.AirState:
     if spec is None:
         return atmosphere.isa(0.0, 0.0)
     if spec.density is not None:
-        return atmosphere.from_density(spec.density)
+        return atmosphere.from_density(spec.density, spec.temperature, spec.speed_of_sound)
     if spec.pressure_altitude is not None:
         return atmosphere.pressure_altitude_state(spec.pressure_altitude, spec.outside_air_temperature)
     return atmosphere.isa(spec.altitude or 0.0, spec.temperature_offset or 0.0)

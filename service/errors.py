@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import codecs
+import difflib
 import json
 import logging
 import math
+import re
+import typing
 from http import HTTPStatus
 from typing import Any
 
@@ -194,7 +197,83 @@ _UNION_TAGS = {"float", "int", "str", "list", "dict", "bool", "none", "linear"}
 _TAGGED_KEYS = {"c81", "xfoil", "table", "ref", "sections"}
 
 
-def _validation_problems(exc: RequestValidationError) -> tuple[int, list[FieldProblem]]:
+#: Names people give a field the API calls otherwise (absent from difflib's close matches), and the unit that a
+#: number given under that name is in (the suggestion then writes the value with it: ``"omega": "258 rpm"``).
+FIELD_SYNONYMS: dict[str, tuple[str, str | None]] = {
+    "rpm": ("omega", "rpm"),
+    "RPM": ("omega", "rpm"),
+    "rotor_speed": ("omega", None),
+    "speed": ("omega", None),
+    "diameter": ("radius", None),
+    "blades": ("blade_count", None),
+    "num_blades": ("blade_count", None),
+    "number_of_blades": ("blade_count", None),
+    "nb": ("blade_count", None),
+    "rho": ("density", "kg/m**3"),
+    "air_density": ("density", "kg/m**3"),
+    "theta": ("collective", "deg"),
+    "pitch": ("collective", "deg"),
+    "weight": ("thrust", None),
+    "thrust": ("weight", None),
+    "vtip": ("tip_speed", None),
+}
+_EXAMPLE = re.compile(r"e\.g\. '([^']+)'")
+
+
+def _models_in(annotation: Any) -> list[type[BaseModel]]:
+    """The pydantic models an annotation can hold (through unions, ``Annotated``, lists and dicts)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    return [model for argument in typing.get_args(annotation) for model in _models_in(argument)]
+
+
+def _models_at(body_model: type[BaseModel] | None, path: tuple) -> list[type[BaseModel]]:
+    """The models that may hold the object at ``path`` (a location less its 'body' prefix) in a body of
+    ``body_model``: list indexes, map keys and union tags are stepped over."""
+    models = [body_model] if body_model is not None else []
+    for part in path:
+        inner = [m for model in models if (f := model.model_fields.get(str(part))) for m in _models_in(f.annotation)]
+        if inner:
+            models = inner
+        elif named := [model for model in models if model.__name__ == part]:
+            models = named
+    return models
+
+
+def _did_you_mean(name: str, value: Any, models: list[type[BaseModel]]) -> str:
+    """"; did you mean ...?" for an unknown field ``name``: a synonym (:data:`FIELD_SYNONYMS`) or close matches
+    by difflib among the fields the models allow, with the field's example of a value with units."""
+    fields = {key: info for model in models for key, info in model.model_fields.items()}
+    target, unit = FIELD_SYNONYMS.get(name, (None, None))
+    if target in fields:
+        if unit and isinstance(value, int | float) and not isinstance(value, bool):
+            return f"; did you mean '{target}': \"{value:g} {unit}\"?"
+        matches = [target]
+    else:
+        matches = difflib.get_close_matches(name, list(fields), n=3)
+    if not matches:
+        return ""
+    example = _EXAMPLE.search(fields[matches[0]].description or "")
+    shown = " or ".join(f"'{m}'" for m in matches)
+    return f"; did you mean {shown}" + (f" (e.g. '{example[1]}')" if example else "") + "?"
+
+
+def _body_model(request: Request) -> type[BaseModel] | None:
+    """The model the matched route validates its body with, if any."""
+    body_field = getattr(request.scope.get("route"), "body_field", None)
+    models = _models_in(getattr(getattr(body_field, "field_info", None), "annotation", None))
+    return models[0] if models else None
+
+
+def _reason(error: dict, body_model: type[BaseModel] | None) -> str:
+    reason = str(error.get("msg", "invalid value"))
+    loc = tuple(error.get("loc", ()))
+    if error.get("type") == "extra_forbidden" and len(loc) >= 2 and loc[0] == "body":
+        reason += _did_you_mean(str(loc[-1]), error.get("input"), _models_at(body_model, loc[1:-1]))
+    return reason
+
+
+def _validation_problems(exc: RequestValidationError, body_model=None) -> tuple[int, list[FieldProblem]]:
     status, problems, seen = 422, [], set()
     for error in exc.errors():
         loc = tuple(error.get("loc", ("body",)))
@@ -208,7 +287,7 @@ def _validation_problems(exc: RequestValidationError) -> tuple[int, list[FieldPr
         if field in seen:
             continue
         seen.add(field)
-        problems.append(FieldProblem(field=field, reason=str(error.get("msg", "invalid value"))))
+        problems.append(FieldProblem(field=field, reason=_reason(error, body_model)))
         if len(problems) == MAX_PROBLEMS:
             break
     return status, problems
@@ -226,7 +305,7 @@ def install_handlers(app: FastAPI) -> None:
 
     @app.exception_handler(RequestValidationError)
     async def on_validation(request: Request, exc: RequestValidationError):
-        status, problems = _validation_problems(exc)
+        status, problems = _validation_problems(exc, _body_model(request))
         if status == 400 and (too_large := await _number_too_large(request, problems)) is not None:
             status, problems = 422, too_large
         problems = _clipped(problems)

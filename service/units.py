@@ -120,7 +120,9 @@ def absolute_temperature(value: Any) -> Any:
     if not isinstance(value, str):
         return value
     magnitude, text = _split_quantity(value, "expected a number in K or a string like '15 degC'")
-    units = _units_or_error(text or "K")
+    units = _input_units(text or "K")
+    if isinstance(units, _Refusal):
+        raise _hinted(units, text, "K-absolute").error() if units.kind == "quantity_unit" else units.error()
     if units.offset is not None and not units.alone:
         raise PydanticCustomError(
             "quantity_offset", "an offset unit ({unit}) stands alone, as in '15 degC'", {"unit": units.offset}
@@ -128,7 +130,8 @@ def absolute_temperature(value: Any) -> Any:
     try:
         kelvin = float(registry().Quantity(magnitude, units.units).to("K").magnitude)
     except pint.errors.DimensionalityError:
-        raise PydanticCustomError("quantity_dimension", "'{value}' is not a temperature", {"value": value}) from None
+        message = "'{value}' is not a temperature" + unit_hint(text, "K-absolute")
+        raise PydanticCustomError("quantity_dimension", message, {"value": value}) from None
     except (ArithmeticError, ValueError):
         raise _out_of_range(text).error() from None
     return kelvin  # an offset, never an underflow; an infinity is refused as a non-finite number
@@ -175,13 +178,69 @@ class _InputUnits:
     alone: bool
 
 
+#: Common slips in unit names → what was probably meant; suggested only when the corrected text converts to
+#: the field's unit (``lb`` is a mass: ``lbf`` for a force; ``C`` is the coulomb: ``degC``).
+UNIT_SLIPS = {
+    "lb": "lbf",
+    "lbs": "lbf",
+    "pound": "lbf",
+    "pounds": "lbf",
+    "LB": "lbf",
+    "LBS": "lbf",
+    "Lbs": "lbf",
+    "kg": "kgf",
+    "kgs": "kgf",
+    "knot": "kt",
+    "knots": "kt",
+    "KTS": "kt",
+    "Kts": "kt",
+    "KT": "kt",
+    "KTAS": "kt",
+    "RPM": "rpm",
+    "Rpm": "rpm",
+    "fpm": "ft/min",
+    "FPM": "ft/min",
+    "mps": "m/s",
+    "HP": "hp",
+    "Nm": "N*m",
+    "C": "degC",
+    "F": "degF",
+    "psf": "lbf/ft**2",
+}
+_NAME = re.compile(r"[^\W\d]+")
+
+
+def unit_hint(text: str, unit: str) -> str:
+    """"; did you mean '...'?" when replacing the :data:`UNIT_SLIPS` in ``text`` gives a unit text that
+    converts to ``unit`` ("K-absolute": an absolute temperature, an offset unit alone), else ""."""
+    fixed = _NAME.sub(lambda name: UNIT_SLIPS.get(name[0], name[0]), text)
+    if fixed == text:
+        return ""
+    if unit == "K-absolute":
+        units = _input_units(fixed)
+        fits = not isinstance(units, _Refusal) and (units.alone or units.offset is None) and _is_temperature(units)
+    else:
+        fits = not isinstance(_input_scale(fixed, unit), _Refusal)
+    return f"; did you mean '{fixed}'?" if fits else ""
+
+
+def _is_temperature(units: _InputUnits) -> bool:
+    return units.units.dimensionality == registry().parse_units("K").dimensionality
+
+
+def _hinted(refusal: _Refusal, text: str, unit: str) -> _Refusal:
+    """``refusal`` with :func:`unit_hint`'s suggestion, if any."""
+    hint = unit_hint(text, unit)
+    return refusal if not hint else _Refusal(refusal.kind, refusal.message + hint, refusal.context)
+
+
 @lru_cache(maxsize=1024)
 def _input_scale(text: str, unit: str) -> float | _Refusal:
     """Multiplier from the unit text of an input to ``unit`` (exactly what pint's conversion multiplies by), or
-    why the text is refused; refusals are cached as well."""
+    why the text is refused (with :func:`unit_hint`'s suggestion); refusals are cached as well."""
     units = _input_units(text)
     if isinstance(units, _Refusal):
-        return units
+        return _hinted(units, text, unit) if units.kind == "quantity_unit" else units
     if units.offset is not None:
         if unit == "K":
             return _Refusal("quantity_offset", "a temperature difference needs delta_degC, delta_degF or K", ())
@@ -194,25 +253,18 @@ def _input_scale(text: str, unit: str) -> float | _Refusal:
         return float(registry().Quantity(1.0, units.units).to(_parse_units(unit)).magnitude)
     except pint.errors.DimensionalityError:
         expected = str(registry().Quantity(1.0, _parse_units(unit)).dimensionality)
-        return _Refusal(
+        refusal = _Refusal(
             "quantity_dimension",
             "'{text}' is not a unit of {expected} (expected {unit})",
             (("text", text or "dimensionless"), ("expected", expected), ("unit", unit)),
         )
+        return _hinted(refusal, text, unit)
     except (ArithmeticError, ValueError):  # the scale overflows, or underflows in a division
         return _out_of_range(text)
 
 
 def _out_of_range(text: str) -> _Refusal:
     return _Refusal("quantity_range", "converting '{text}' leaves the range of a float", (("text", text),))
-
-
-def _units_or_error(text: str) -> _InputUnits:
-    """The units of an input's unit text; a 422 when it breaks the grammar or pint cannot read it."""
-    units = _input_units(text)
-    if isinstance(units, _Refusal):
-        raise units.error()
-    return units
 
 
 @lru_cache(maxsize=1024)

@@ -1,5 +1,6 @@
 """Section aerodynamics: the airfoil models (:mod:`.models`) and the C81 and XFOIL table readers
-(:mod:`.c81`, :mod:`.xfoil`). The models' public names are re-exported here."""
+(:mod:`.c81`, :mod:`.xfoil`), and the notes an analysis gives about them (:mod:`.notes`). The public names are
+re-exported here."""
 
 from rotor_engine.airfoils.models import (
     LIFT_SLOPE_FIT_HALF_WIDTH,
@@ -23,8 +24,13 @@ from rotor_engine.airfoils.models import (
     section_out_of_range,
     zero_lift_angle,
 )
+from rotor_engine.airfoils.notes import NO_SPEED_OF_SOUND, airfoil_note, mach_dependent, mach_warning
 
 __all__ = [
+    "NO_SPEED_OF_SOUND",
+    "airfoil_note",
+    "mach_dependent",
+    "mach_warning",
     "NOTES_DRAG_COEFFICIENTS",
     "NOTES_LIFT_CURVE_SLOPE",
     "LIFT_SLOPE_FIT_HALF_WIDTH",

@@ -157,6 +157,9 @@ class _Reader:
     def __init__(self, lines: list[str]):
         self.lines = lines
         self.index = 1  # next line to read (0-based); line 0 is the header
+        #: The first row that looks like the start of the next table (a Mach line read as a row), as
+        #: (table context, why, line): a row missing from that table, reported if reading then fails.
+        self.suspect: tuple[str, str, int] | None = None
 
     def next_line(self, context: str) -> tuple[str, int]:
         if self.index >= len(self.lines):
@@ -223,6 +226,8 @@ class _FixedReader(_Reader):
 
     def row(self, count: int, context: str) -> tuple[_Value, list[_Value]]:
         line, number = self._line(context, indent=False, first=True)
+        if not line[:FIELD_WIDTH].strip() and self.suspect is None:
+            self.suspect = (context, "reads as a Mach line (columns 1–7 blank), not a row", number)
         alpha = _Value(_number(line[:FIELD_WIDTH], number, 1, f"angle of attack in {context}"), number, 1)
         n = min(FIELDS_PER_LINE, count)
         values = self._fields(line, number, FIELD_WIDTH, n, f"value in {context}")
@@ -269,6 +274,9 @@ class _FreeReader(_Reader):
 
     def row(self, count: int, context: str) -> tuple[_Value, list[_Value]]:
         numbers = self._numbers(count + 1, context, f"number(s) per row of {context}")
+        if numbers[-1].line != numbers[0].line and self.suspect is None:
+            self.suspect = (context, f"holds {sum(n.line == numbers[0].line for n in numbers)} number(s), too few "
+                            f"for a row of {count + 1}: a Mach list, perhaps", numbers[0].line)
         return numbers[0], numbers[1:]
 
 
@@ -297,7 +305,7 @@ def _read_table(reader: _Reader, n_mach: _Value, n_alpha: _Value, key: str, symb
         raise AirfoilFileError(f"Mach numbers of {context} must be >= 0", line=mach[0].line, column=mach[0].column)
     alphas, rows = [], []
     for _ in range(n_alpha.value):
-        alpha, values = reader.row(n_mach.value, context)
+        alpha, values = _row(reader, n_mach.value, context, n_alpha, len(alphas))
         _check(alpha, angle_problem(alpha.value))
         row = tuple(v.value for v in values)
         if (refused := row_problem(key, row)) is not None:
@@ -306,6 +314,49 @@ def _read_table(reader: _Reader, n_mach: _Value, n_alpha: _Value, key: str, symb
         rows.append(row)
     _increasing(alphas, f"angles of attack of {context}")
     return AirfoilTable(tuple(m.value for m in mach), tuple(a.value for a in alphas), tuple(rows), key)
+
+
+def _row(reader: _Reader, count: int, context: str, n_alpha: _Value, read: int) -> tuple[_Value, list[_Value]]:
+    """The next row of a table; the text ending inside it, with rows read, says the row count is short."""
+    try:
+        return reader.row(count, context)
+    except AirfoilFileError as error:
+        if read == 0 or reader.index < len(reader.lines):
+            raise
+        raise AirfoilFileError(f"{_row_count(context, read, n_alpha)}: the text ends", line=error.line,
+                               column=error.column) from None
+
+
+def _row_count(context: str, read: int, n_alpha: _Value) -> str:
+    return (f"{context} has {read} row(s) of angles where the header gives {n_alpha.value} (its count at line 1, "
+            f"column {n_alpha.column}): a row is missing or the count is wrong")
+
+
+def _tables(reader: _Reader, counts: list[_Value]) -> list[AirfoilTable]:
+    """The three tables; a failure after a row that looked like the next table's Mach line is reported there,
+    as a row count that disagrees with the header (a missing row), with the failure that followed."""
+    tables: list[AirfoilTable] = []
+    starts: dict[str, tuple[int, _Value, _Value]] = {}  # table context → (its first line, Mach count, angle count)
+    for k, (key, symbol) in enumerate(_TABLES):
+        starts[f"the {symbol} table"] = (reader.index + 1, counts[2 * k], counts[2 * k + 1])
+        try:
+            tables.append(_read_table(reader, counts[2 * k], counts[2 * k + 1], key, symbol))
+        except AirfoilFileError as error:
+            if reader.suspect is None:
+                raise
+            context, why, line = reader.suspect
+            first, n_mach, n_alpha = starts[context]
+            per_line = _lines_per(reader, n_mach.value)
+            rows = max(line - first - per_line, 0) // per_line
+            raise AirfoilFileError(f"{_row_count(context, rows, n_alpha)}; line {line} {why}; then: {error}",
+                                   line=line, column=1) from None
+    return tables
+
+
+def _lines_per(reader: _Reader, count: int) -> int:
+    """Lines a Mach list or a row of ``count`` values takes (fixed layout; 1 in the free layout, as usually
+    written)."""
+    return -(-count // FIELDS_PER_LINE) if isinstance(reader, _FixedReader) else 1
 
 
 def parse_c81(text: str, layout: Literal["auto", "fixed", "free"] = "auto") -> TableAirfoil:
@@ -324,13 +375,19 @@ def parse_c81(text: str, layout: Literal["auto", "fixed", "free"] = "auto") -> T
         Named from columns 1–30 of line 1 (trailing blanks removed); angles kept in degrees as written,
         looked up in radians.
 
+    With "auto", a text whose line 1 is a fixed-width header but whose lines 2 and 3 are not fixed-width is read
+    as free-format and, failing that, as fixed-width; the error of the reading that got farther is raised (a
+    slip in line 3 of a fixed file is reported there, not as a header the free reader cannot split).
+
     Raises
     ------
     AirfoilFileError
         Anything that does not fit the layout, with its line and column: bad counts or numbers,
         text past the expected fields, Mach numbers or angles not strictly increasing, the text ending
         inside a table, non-blank text after the moment table; a count, angle or coefficient beyond the
-        reader's limits (module docstring).
+        reader's limits (module docstring). A table with fewer rows than its header count (the next table's
+        Mach line read as a row, or the text ending) is reported as that row count, at the line where the
+        missing row should be.
     RotorEngineError
         ``text`` not a string or an unknown layout.
     """
@@ -340,18 +397,31 @@ def parse_c81(text: str, layout: Literal["auto", "fixed", "free"] = "auto") -> T
     lines = _split_lines(text)
     if not lines:
         raise AirfoilFileError("the C81 text is empty", line=1, column=1)
-    if layout == "auto":
-        layout = detect_c81_layout(text)
+    if layout != "auto":
+        return _parse(lines, layout)
+    layout = detect_c81_layout(text)
+    if layout == "fixed" or not _fixed_header(lines[0]):
+        return _parse(lines, layout)
+    try:  # a fixed header over lines that are not fixed-width: free, or a fixed file with a slip in line 2 or 3
+        return _parse(lines, "free")
+    except AirfoilFileError as free_error:
+        try:
+            return _parse(lines, "fixed")
+        except AirfoilFileError as fixed_error:
+            farther = max((free_error, fixed_error), key=lambda e: (e.line, e.column))
+            raise farther from None
+
+
+def _parse(lines: list[str], layout: str) -> TableAirfoil:
     reader = _FixedReader(lines) if layout == "fixed" else _FreeReader(lines)
     name, counts = reader.header()
-    tables = [_read_table(reader, counts[2 * k], counts[2 * k + 1], key, symbol)
-              for k, (key, symbol) in enumerate(_TABLES)]
+    tables = _tables(reader, counts)
     for number in range(reader.index, len(lines)):
         line = lines[number]
         if line.strip():
             raise AirfoilFileError("unexpected text after the C_m table", line=number + 1,
                                    column=len(line) - len(line.lstrip()) + 1)
-    return TableAirfoil(name, *tables)
+    return TableAirfoil(name, *tables, source="C81")
 
 
 # --- writer -----------------------------------------------------------------------------------------

@@ -548,6 +548,8 @@ class TableAirfoil:
         C_l and C_d tables, each with its own grid.
     moment : AirfoilTable, optional
         C_m table (quarter-chord pitching moment); None when the source had none.
+    source : str
+        Where the tables came from, for notes: "C81", "XFOIL", "JSON" or (default) "table"; not compared.
 
     Attributes
     ----------
@@ -578,6 +580,7 @@ class TableAirfoil:
     lift: AirfoilTable
     drag: AirfoilTable
     moment: AirfoilTable | None = None
+    source: str = field(default="table", compare=False, kw_only=True)
     lift_curve_slope: float = field(init=False, compare=False)
     zero_lift_angle: float = field(init=False, compare=False)
     stall_angle: float | None = field(init=False, compare=False)
@@ -683,7 +686,7 @@ class TableAirfoil:
             raise RotorEngineError("name must be a string", parameter="name")
         moment = data.get("moment")
         return cls(data["name"], _table_from_dict(data["lift"], "lift"), _table_from_dict(data["drag"], "drag"),
-                   None if moment is None else _table_from_dict(moment, "moment"))
+                   None if moment is None else _table_from_dict(moment, "moment"), source="JSON")
 
 
 # --- Spanwise sections ------------------------------------------------------------------------------

@@ -343,4 +343,4 @@ def combine_xfoil_polars(polars: Sequence[XfoilPolar], name: str | None = None) 
     moment = (table("moment_coefficient", "moment")
               if all(p.moment_coefficient is not None for p in polars) else None)
     return TableAirfoil(polars[0].name if name is None else name, table("lift_coefficient", "lift"),
-                        table("drag_coefficient", "drag"), moment)
+                        table("drag_coefficient", "drag"), moment, source="XFOIL")

@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from rotor_engine.airfoils import airfoil_note
 from rotor_engine.axial import (
     autorotation,
     bemt_autorotation,
@@ -66,6 +67,11 @@ class Analysis:
     quantities: dict[str, Any] = field(default_factory=dict)
 
 
+def with_airfoil(notes: dict[str, str], airfoil) -> dict[str, str]:
+    """``notes`` with the ``airfoil`` note: the section source the analysis used (:func:`airfoil_note`)."""
+    return {**notes, "airfoil": airfoil_note(airfoil)}
+
+
 def induced_velocity_note(model: str) -> str:
     """The note naming an induced-velocity model of the vortex-ring and turbulent-wake region (§2.5.3)."""
     record = induced_velocity.get_induced_velocity_model(model)
@@ -105,7 +111,7 @@ def uniform_inflow(rotor: Rotor, omega: float, air_density: float, **operating):
         "lift": "linear, C_l = a alpha (notes Eq. 2.1.4)",
         "profile_drag": "C_d0 polynomial at the mean angle of attack 6 C_T/(sigma a) (notes Eq. 2.2.27)",
     }
-    return Analysis(result, notes, tuple(result.warnings))
+    return Analysis(result, with_airfoil(notes, rotor.airfoil), tuple(result.warnings))
 
 
 _CLIMB_NOTES = {
@@ -123,11 +129,12 @@ def vertical_climb(weight, radius: float, air_density: float, kappa: float, *, c
         return Analysis(result, dict(_CLIMB_NOTES), tuple(result.warnings))
     if rotor is not None:
         result = climb.climb_power_bet(rotor, omega, air_density, weight, climb_rate, kappa)
-        profile = "uniform-inflow BET at hover collective (notes §2.2), constant in climb"
+        notes = with_airfoil({**_CLIMB_NOTES, "profile_power": "uniform-inflow BET at hover collective (notes "
+                              "§2.2), constant in climb"}, rotor.airfoil)
     else:
         result = climb.climb_power(weight, radius, air_density, climb_rate, kappa, profile_power)
-        profile = "given constant"
-    return Analysis(result, {**_CLIMB_NOTES, "profile_power": profile})
+        notes = {**_CLIMB_NOTES, "profile_power": "given constant"}
+    return Analysis(result, notes)
 
 
 def bemt(rotor: Rotor, omega: float, air_density: float, *, climb_rate, collective=None, thrust=None,
@@ -151,8 +158,8 @@ def bemt(rotor: Rotor, omega: float, air_density: float, *, climb_rate, collecti
     if not descending:
         count = np.asarray(result.thrust_coefficient).size
         states = (np.full(count, "normal_working"), np.ones(count, dtype=bool))
-    notes = _bemt_notes(result, descending, collective is None, stations, spacing, tip_loss, root_loss,
-                        induced_velocity_model)
+    notes = with_airfoil(_bemt_notes(result, descending, collective is None, stations, spacing, tip_loss, root_loss,
+                                     induced_velocity_model), rotor.airfoil)
     return Analysis(result, notes, tuple(result.warnings), *states, descending=descending)
 
 
@@ -209,7 +216,7 @@ def partial_power(rotor: Rotor, omega: float, air_density: float, weight, *, pow
         "torque": "uniform-inflow BET, C_Q = lambda C_T + C_Q0 (notes Eq. 2.6.57)",
         "profile_drag": "C_d0 polynomial at the mean angle of attack 6 C_T/(sigma a)",
     }
-    return Analysis(result, notes, tuple(result.warnings))
+    return Analysis(result, with_airfoil(notes, rotor.airfoil), tuple(result.warnings))
 
 
 _AUTOROTATION_NOTES = {
@@ -234,7 +241,8 @@ def vertical_autorotation(method: str, rotor: Rotor, air_density: float, weight,
                                                      stations=stations, tip_loss=tip_loss)
     else:
         result = autorotation.vertical_autorotation(rotor, air_density, weight, collective, model)
-    notes = _AUTOROTATION_NOTES[method] | {"induced_velocity": induced_velocity_note(model)}
+    notes = with_airfoil(_AUTOROTATION_NOTES[method] | {"induced_velocity": induced_velocity_note(model)},
+                         rotor.airfoil)
     return Analysis(result, notes, tuple(result.warnings), result.flight_state, result.momentum_valid)
 
 
@@ -250,7 +258,8 @@ def vertical_envelope(rotor: Rotor, omega: float, air_density: float, weight, cl
         "induced_velocity": induced_velocity_note(model),
         "blade_element": "uniform-inflow BET inverted for the collective at T = W (notes §2.2, §2.6)",
     }
-    return Analysis(result, notes, tuple(result.warnings), result.flight_state, result.momentum_valid)
+    return Analysis(result, with_airfoil(notes, rotor.airfoil), tuple(result.warnings), result.flight_state,
+                    result.momentum_valid)
 
 
 def ground_effect(radius: float, height, model: str, air_density: float, *, forward_speed=None,
@@ -293,4 +302,4 @@ def optimum_hover_rotor(blade_count: int, radius: float, tip_speed: float, air_d
         "inflow": "uniform, momentum over the annulus from the root cut-out",
         "profile_drag": "C_d at the design angle, constant along the span",
     }
-    return Analysis(design, notes, tuple(design.warnings))
+    return Analysis(design, with_airfoil(notes, airfoil), tuple(design.warnings))

@@ -32,8 +32,10 @@ router = topic_router("axial flight", "/v1/axial")
 BEMT_ITERATION_CAP, TRIM_SOLVES = analysis.BEMT_ITERATION_CAP, analysis.TRIM_SOLVES
 
 
-def _common(found: analysis.Analysis, air) -> dict:
-    return {"models": found.notes, "warnings": list(found.warnings), "atmosphere": convert.atmosphere_out(air)}
+def _common(found: analysis.Analysis, air, ignored: list[str] = ()) -> dict:
+    """The answer's models, warnings (with those for inputs the analysis ignores) and air."""
+    warnings = list(found.warnings) + list(ignored)
+    return {"models": found.notes, "warnings": warnings, "atmosphere": convert.atmosphere_out(air)}
 
 
 def _operating_points(settings, body: BladeElementRequest | BemtRequest) -> tuple[int, bool]:
@@ -117,7 +119,7 @@ async def axial_blade_element(
         solidity=result.solidity,
         omega=omega,
         tip_speed=omega * rotor.radius,
-        **_common(found, air),
+        **_common(found, air, body.rotor.ignored_inputs()),
     )
     return convert.finish(BladeElementResponse(**answer), units)
 
@@ -157,7 +159,8 @@ async def axial_climb(body: ClimbRequest, request: Request, units: UnitSystem = 
         }
     else:
         given = dict.fromkeys(("small_climb_rate", "relative_difference", "small_climb_valid"))
-    answer = fill(ClimbResponse, result, sweep, hover_induced_velocity=hover, **given, **_common(found, air))
+    ignored = [] if body.rotor is None else body.rotor.ignored_inputs()
+    answer = fill(ClimbResponse, result, sweep, hover_induced_velocity=hover, **given, **_common(found, air, ignored))
     return convert.finish(ClimbResponse(**answer), units)
 
 
@@ -223,7 +226,7 @@ def _bemt_answer(body: BemtRequest, rotor: Rotor, sweep: bool, units: UnitSystem
         omega=omega,
         tip_speed=omega * rotor.radius,
         distribution=distribution,
-        **_common(found, air),
+        **_common(found, air, body.rotor.ignored_inputs()),
     )
     return convert.finish(BemtResponse(**answer), units)
 

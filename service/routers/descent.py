@@ -31,8 +31,10 @@ UNITS = Query("si", description=UNITS_QUERY_DESCRIPTION)
 router = topic_router("descent and autorotation")
 
 
-def _common(found: analysis.Analysis, air) -> dict:
-    return {"models": found.notes, "warnings": list(found.warnings), "atmosphere": convert.atmosphere_out(air)}
+def _common(found: analysis.Analysis, air, ignored: list[str] = ()) -> dict:
+    """The answer's models, warnings (with those for inputs the analysis ignores) and air."""
+    warnings = list(found.warnings) + list(ignored)
+    return {"models": found.notes, "warnings": warnings, "atmosphere": convert.atmosphere_out(air)}
 
 
 @router.get(
@@ -92,7 +94,7 @@ async def partial_power_descent(
         solutions=solutions,
         climb_rate_intervals=[list(i) for i in result.climb_rate_intervals],
         message=result.message,
-        **_common(found, air),
+        **_common(found, air, body.rotor.ignored_inputs()),
     )
     return convert.finish(PartialPowerResponse(**answer), units)
 
@@ -141,7 +143,7 @@ async def vertical_autorotation(
         profile_drag_coefficient=None
         if body.method == "bemt"
         else convert.per_point(result.profile_drag_coefficient, sweep, name="profile_drag_coefficient"),
-        **_common(found, air),
+        **_common(found, air, body.rotor.ignored_inputs(speed=False)),
     )
     return convert.finish(AutorotationResponse(**answer), units)
 
@@ -170,6 +172,6 @@ async def vertical_envelope(body: EnvelopeRequest, request: Request, units: Unit
         True,
         flight_state=convert.labels(found.flight_state, True),
         momentum_valid=convert.labels(found.momentum_valid, True),
-        **_common(found, air),
+        **_common(found, air, body.rotor.ignored_inputs()),
     )
     return convert.finish(EnvelopeResponse(**answer), units)

@@ -8,7 +8,7 @@ import operator
 from dataclasses import dataclass
 from typing import Annotated, Any
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, PlainValidator, WithJsonSchema
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, PlainValidator, WithJsonSchema
 from pydantic.fields import FieldInfo
 from pydantic_core import PydanticCustomError
 
@@ -64,7 +64,7 @@ _BOUND_CHECKS = {
 }
 
 
-def _finite_number(value: Any, bounds: dict[str, float], where: str) -> float:
+def _finite_number(value: Any, bounds: dict[str, float], where: str, unit: str = "") -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise PydanticCustomError("number_type", "{where}must be a number", {"where": where})
     try:
@@ -77,9 +77,36 @@ def _finite_number(value: Any, bounds: dict[str, float], where: str) -> float:
         holds, symbol = _BOUND_CHECKS[key]
         if not holds(value, bound):
             raise PydanticCustomError(
-                "number_range", "{where}must be {symbol} {bound}", {"where": where, "symbol": symbol, "bound": bound}
+                "number_range",
+                "{where}must be {symbol} {bound}" + unit,
+                {"where": where, "symbol": symbol, "bound": bound},
             )
     return value
+
+
+#: pydantic's error type and wording for each bound keyword, which :func:`quantity` keeps, adding the unit.
+_RANGE_ERRORS = {
+    "gt": (operator.gt, "greater_than", "greater than"),
+    "ge": (operator.ge, "greater_than_equal", "greater than or equal to"),
+    "lt": (operator.lt, "less_than", "less than"),
+    "le": (operator.le, "less_than_equal", "less than or equal to"),
+}
+
+
+def _bounded(bounds: dict[str, float], unit: str) -> AfterValidator:
+    """A check of ``bounds`` (ge, gt, le, lt) whose refusal says the unit: "Input should be greater than 100 K"."""
+    label = unit_label("K" if unit == "K-absolute" else unit)
+
+    def check(value: float) -> float:
+        for key, bound in bounds.items():
+            holds, kind, words = _RANGE_ERRORS[key]
+            if not holds(value, bound):
+                shown = int(bound) if float(bound).is_integer() else bound  # as pydantic writes it: 2, not 2.0
+                raise PydanticCustomError(kind, "Input should be {words} {bound} {unit}",
+                                          {"words": words, "bound": shown, "unit": label, key: bound})
+        return value
+
+    return AfterValidator(check)
 
 
 QUANTITY_HINT = "; or a string with units, e.g. '{example}'"
@@ -89,19 +116,23 @@ def quantity(
     unit: str, description: str, *, example: str | None = None, optional: bool = False, **bounds: float
 ) -> Any:
     """A dimensional input: a number in ``unit`` (SI, or degrees for angles) or a string with a unit, parsed
-    with pint and converted (e.g. ``"26.8 ft"``); ``bounds`` (ge, gt, le, lt) apply to the converted value."""
-    bounded = Annotated[float, Field(**bounds)]
+    with pint and converted (e.g. ``"26.8 ft"``); ``bounds`` (ge, gt, le, lt) apply to the converted value, their
+    refusals saying the unit."""
+    bounded = Annotated[float, _bounded(bounds, unit)]
     python_type = bounded | None if optional else bounded
     description += QUANTITY_HINT.format(example=example) if example else ""
     convert = absolute_temperature if unit == "K-absolute" else (lambda v: to_unit(v, unit))
     keywords = {_JSON_SCHEMA_BOUND[k]: v for k, v in bounds.items()}
     variants = [{"type": "number", **keywords}, {"type": "string", "maxLength": 64}]
     variants += [{"type": "null"}] if optional else []
+    number = {"type": "number", **keywords}  # an answer echoing the input holds the converted number
+    answered = {"anyOf": [number, {"type": "null"}]} if optional else number
     return Annotated[
         python_type,
         BeforeValidator(convert),
         Field(description=description),
         WithJsonSchema({"anyOf": variants, "description": description}, mode="validation"),
+        WithJsonSchema(answered, mode="serialization"),
     ]
 
 
@@ -127,8 +158,10 @@ def sweep(
         if bound is not None
     }
 
+    shown = f" {unit_label(unit)}" if unit else ""
+
     def one(value: Any, where: str) -> float:
-        return _finite_number(to_unit(value, unit) if unit else value, bounds, where)
+        return _finite_number(to_unit(value, unit) if unit else value, bounds, where, shown)
 
     def validate(value: Any) -> float | list[float] | None:
         if value is None and optional:

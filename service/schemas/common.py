@@ -38,10 +38,27 @@ __all__ = [
 
 
 class AtmosphereSpec(ApiModel):
-    """Either a density, or an ISA altitude with a temperature offset. Absent: ISA sea level."""
+    """A density (with a temperature or a speed of sound, for Mach-dependent tables), an ISA altitude with a
+    temperature offset, or a pressure altitude with the outside air temperature. Absent: ISA sea level."""
 
     density: quantity(
         "kg/m**3", "Air density ρ [kg/m^3]", example="0.0023769 slug/ft**3", optional=True, ge=0.01, le=2.0
+    ) = None
+    temperature: quantity(
+        "K-absolute",
+        "Static temperature, with density: gives the speed of sound for Mach-dependent airfoil tables [K]",
+        example="15 degC",
+        optional=True,
+        gt=100,
+        le=400,
+    ) = None
+    speed_of_sound: quantity(
+        "m/s",
+        "Speed of sound, with density (instead of temperature) [m/s]",
+        example="1116 ft/s",
+        optional=True,
+        ge=150,
+        le=500,
     ) = None
     altitude: quantity(
         "m",
@@ -88,6 +105,10 @@ class AtmosphereSpec(ApiModel):
                 "atmosphere_exclusive",
                 "give one of: density; altitude and temperature_offset; pressure_altitude and outside_air_temperature",
             )
+        if self.density is None and (self.temperature is not None or self.speed_of_sound is not None):
+            raise PydanticCustomError("atmosphere_density_state", "temperature and speed_of_sound go with density")
+        if self.temperature is not None and self.speed_of_sound is not None:
+            raise PydanticCustomError("atmosphere_sound", "give temperature or speed_of_sound, not both")
         if (self.pressure_altitude is None) != (self.outside_air_temperature is None):
             raise PydanticCustomError("atmosphere_pair", "pressure_altitude and outside_air_temperature go together")
         return self
@@ -109,15 +130,21 @@ Radius = quantity("m", "Rotor radius R [m]", example="26.8 ft", ge=0.01, le=50)
 Weight = quantity("N", "Weight carried, T = W [N]", example="16000 lbf", ge=0.01, le=1e7)
 
 
+#: Most entries of a span table (a CAD export's 1,001 stations and more; the body limit bounds the rest).
+MAX_SPAN_POINTS = 4096
+
+
 class SpanTable(ApiModel):
     """A spanwise table, interpolated linearly in x and held constant beyond its ends."""
 
     x: list[Annotated[float, Field(ge=0, le=1)]] = Field(
-        min_length=2, max_length=256, description="Nondimensional radius r/R of each entry, strictly increasing [-]."
+        min_length=2,
+        max_length=MAX_SPAN_POINTS,
+        description="Nondimensional radius r/R of each entry, strictly increasing [-].",
     )
     values: list[float] = Field(
         min_length=2,
-        max_length=256,
+        max_length=MAX_SPAN_POINTS,
         description="Value at each x [the table's unit, default m for chord, deg for twist].",
     )
     unit: str | None = Field(
@@ -140,6 +167,10 @@ class SpanTable(ApiModel):
             return self
         values = [to_unit(f"{v!r} {self.unit}", unit) for v in self.values]
         return SpanTable(x=self.x, values=values)
+
+
+#: The rotor block's flap properties, which only the forward-flight and dynamics analyses read.
+FLAP_PROPERTIES = ("lock_number", "flap_inertia", "flap_frequency", "hinge_offset", "pitch_flap_coupling")
 
 
 class RotorSpec(ApiModel):
@@ -182,6 +213,50 @@ class RotorSpec(ApiModel):
         description="Section aerodynamics: the linear model (default), {'c81': text}, {'xfoil': [texts]}, "
         "{'table': ...}, {'ref': name in the request's airfoils map}, or {'sections': [...]}.",
     )
+    # Flap properties: used in forward flight (rotor loads and trim), ignored elsewhere.
+    lock_number: float | None = Field(
+        None, gt=0, le=50, description="Lock number γ = ρacR⁴/I_b at the operating density [-]; or give flap_inertia."
+    )
+    flap_inertia: quantity(
+        "kg*m**2",
+        "Blade flap inertia about the hinge I_b [kg m^2], giving γ = ρacR⁴/I_b at the operating density (c the "
+        "thrust-weighted chord σπR/b, a the airfoil's lift-curve slope); or give lock_number",
+        example="1000 slug*ft**2",
+        optional=True,
+        gt=0,
+        le=1e7,
+    ) = None
+    flap_frequency: float | None = Field(
+        None, ge=1, le=3, description="Rotating flap frequency ν_β [/rev]; default 1 (articulated); or give "
+        "hinge_offset."
+    )
+    hinge_offset: float | None = Field(
+        None, ge=0, lt=0.5, description="Flap hinge offset e [fraction of R], giving ν_β² = 1 + 3e/(2(1 − e)) for a "
+        "uniform blade (the hinge itself is modelled at the centre with that ν_β); or give flap_frequency."
+    )
+    pitch_flap_coupling: quantity(
+        "deg", "Pitch–flap coupling angle δ₃ [deg]: blade pitch θ = θ_con − tan(δ₃)β", example="0.5 rad", gt=-90, lt=90
+    ) = 0.0
+
+    def ignored_inputs(self, *, speed: bool = True) -> list[str]:
+        """Warnings for the inputs an axial analysis ignores: the flap properties given (see
+        :data:`FLAP_PROPERTIES`) and, when the analysis finds the rotor speed itself (``speed=False``:
+        autorotation), omega or tip_speed."""
+        given = self.model_fields_set
+        warnings = [f"rotor.{name} is ignored: it is used by the forward-flight and dynamics analyses only"
+                    for name in FLAP_PROPERTIES if name in given]
+        if not speed:
+            warnings += [f"rotor.{name} is ignored: autorotation finds the rotor speed from the weight"
+                         for name in ("omega", "tip_speed") if name in given]
+        return warnings
+
+    @model_validator(mode="after")
+    def _one_flap_way(self) -> RotorSpec:
+        for first, second in (("lock_number", "flap_inertia"), ("flap_frequency", "hinge_offset")):
+            if getattr(self, first) is not None and getattr(self, second) is not None:
+                raise PydanticCustomError("flap_exclusive", "give {first} or {second}, not both",
+                                          {"first": first, "second": second})
+        return self
 
     @model_validator(mode="after")
     def _consistent(self) -> RotorSpec:

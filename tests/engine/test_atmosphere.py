@@ -51,3 +51,22 @@ def test_pressure_altitude_with_standard_temperature_is_the_standard_atmosphere(
     assert air.density == pytest.approx(standard.density, rel=1e-12)
     hot = atmosphere.pressure_altitude_state(2000.0, standard.temperature + 30.0)
     assert hot.density == pytest.approx(standard.density * standard.temperature / hot.temperature, rel=1e-12)
+
+
+def test_density_with_a_temperature_or_a_speed_of_sound_is_the_standard_sea_level_state():
+    # sea level: T = 288.15 K, a = 340.29 m/s, p = 101325 Pa at rho = 1.2250 kg/m^3 (the 1976 table above)
+    by_temperature = atmosphere.from_density(1.2250, temperature=288.15)
+    by_sound = atmosphere.from_density(1.2250, speed_of_sound=340.294)
+    for air in (by_temperature, by_sound):
+        assert air.temperature == pytest.approx(288.15, abs=0.01)
+        assert air.speed_of_sound == pytest.approx(340.29, abs=0.01)
+        assert air.pressure == pytest.approx(101325.0, rel=5e-5)
+
+
+def test_density_alone_leaves_the_state_unknown_and_both_are_refused():
+    air = atmosphere.from_density(1.0)
+    assert (air.temperature, air.pressure, air.speed_of_sound) == (None, None, None)
+    with pytest.raises(OutsideValidityError, match="not both"):
+        atmosphere.from_density(1.0, temperature=288.15, speed_of_sound=340.0)
+    with pytest.raises(OutsideValidityError, match="positive"):
+        atmosphere.from_density(1.0, temperature=-1.0)

@@ -166,7 +166,7 @@ def test_fixed_layout_errors_name_line_and_column(lines, line, column, match):
 
 def test_text_ending_inside_a_table():
     text = "\n".join(small_fixed({}).splitlines()[:-1]) + "\n"
-    with pytest.raises(AirfoilFileError, match="ends inside the C_m table") as info:
+    with pytest.raises(AirfoilFileError, match="the C_m table has 1 row.* the header gives 2.*the text ends") as info:
         parse_c81(text)
     assert (info.value.line, info.value.column) == (10, 1)
 
@@ -305,3 +305,51 @@ def test_angles_and_coefficients_beyond_the_limits_name_their_line(alphas, table
     with pytest.raises(AirfoilFileError, match=match) as info:
         parse_c81(text)
     assert (info.value.line, info.value.column) == (line, text.splitlines()[line - 1].index(number) + 1)
+
+
+# --- a slip located at its own line; a missing row as a row count ---------------------------------------------
+
+def test_a_slip_in_line_3_of_a_fixed_file_with_touching_counts_is_reported_at_line_3():
+    # counts of 10 and more touch ("1010..."): the free reader cannot split the header, the fixed reader gets to
+    # line 3, column 15, where "-1.1x00" starts
+    mach = "       " + "".join(f"{0.1 * k:7.3f}" for k in range(9)) + "\n" + "        0.900\n"
+    row = " -10.00" + "-1.0000" * 9 + "\n" + " 1.0000".rjust(14) + "\n"
+    good = row + "  10.00" + " 1.0000" * 9 + "\n" + " 1.0000".rjust(14) + "\n"
+    small = "       " + "  0.000\n" + " -10.00 0.0100\n" + "  10.00 0.0100\n"
+    text = "TOUCHING COUNTS".ljust(30) + "10 2 1 2 1 2\n" + mach + good + small + small
+    assert parse_c81(text).lift.values[1] == (1.0,) * 10  # the file reads
+    slipped = text.replace(" -10.00-1.0000-1.0000", " -10.00-1.0000-1.x000", 1)
+    with pytest.raises(AirfoilFileError, match="not a number") as info:
+        parse_c81(slipped)
+    assert (info.value.line, info.value.column) == (4, 15)  # line 4: the first row after the two Mach lines
+
+
+def test_a_slip_in_line_3_is_reported_at_its_field_in_auto_layout():
+    with pytest.raises(AirfoilFileError, match="'-1.1x00' is not a number") as info:
+        parse_c81(small_fixed({3: " -10.00-1.0000-1.1x00"}))
+    assert (info.value.line, info.value.column) == (3, 15)
+
+
+@pytest.mark.parametrize("dropped, table, count_column, line", [(4, "C_l", 33, 4), (7, "C_d", 37, 7),
+                                                                 (3, "C_l", 33, 4)])
+def test_a_missing_row_is_a_row_count_that_disagrees_with_the_header(dropped, table, count_column, line):
+    lines = small_fixed({}).splitlines()
+    del lines[dropped - 1]  # the next table's Mach line moves up one line, to `line`, and is read as a row
+    with pytest.raises(AirfoilFileError, match=f"the {table} table has 1 row.* the header gives 2 .*column "
+                                               f"{count_column}.*Mach line") as info:
+        parse_c81("\n".join(lines) + "\n")
+    assert (info.value.line, info.value.column) == (line, 1)
+
+
+def test_a_missing_row_in_the_free_layout():
+    text = "FREE 2 3 1 2 1 2\n0.0 0.5\n-5 -0.5 -0.4\n5 0.5 0.4\n0\n-5 0.01\n5 0.01\n0\n-5 0\n5 0\n"
+    with pytest.raises(AirfoilFileError, match="the C_l table has 2 row.* the header gives 3") as info:
+        parse_c81(text)
+    assert info.value.line == 5  # "0": the C_d table's Mach list
+
+
+def test_the_source_is_recorded_for_the_models_note():
+    from rotor_engine.airfoils import airfoil_note
+
+    assert parse_c81(small_fixed({})).source == "C81"
+    assert airfoil_note(parse_c81(small_fixed({}))).startswith("C81 table 'SMALL': C_l, C_d, C_m")
