@@ -11,6 +11,16 @@ ROTOR = {
     "airfoil": {"lift_curve_slope": 5.73, "drag_coefficients": [0.0081, -0.0216, 0.4], "stall_angle": 12.0},
 }
 UNTWISTED = {**ROTOR, "twist": 0.0}
+#: The forward-flight reference helicopter (docs/physics/forward-performance.md): σ = 0.08, C_d0 = 0.01.
+HELICOPTER = {
+    "weight": 33320,
+    "main_rotor": {"radius": 5.5, "blade_count": 4, "chord": 0.3456, "tip_speed": 210.0,
+                   "airfoil": {"drag_coefficients": [0.01, 0.0, 0.0]}},
+    "flat_plate_area": 1.1,
+    "tail_rotor_power_fraction": 0.07,
+    "transmission_efficiency": 0.97,
+    "available_power": 700000,
+}
 
 # A small C81 table in fixed columns (3 Mach numbers x 5 angles), as CAMRAD/RCAS write them.
 C81_TEXT = f"{'EXAMPLE 0012-LIKE':<30}030503050305\n" + "".join(
@@ -89,6 +99,13 @@ EXAMPLES = [
         },
     ),
     ("POST", "/v1/axial/envelope", {"rotor": ROTOR, "weight": 71172, "climb_rate": [-40, -20, 0, 10]}),
+    (
+        "POST",
+        "/v1/forward/inflow",
+        {"ct": 0.008, "advance_ratio": [0.05, 0.1, 0.2, 0.3], "disk_angle": -5.0, "inflow_model": "drees"},
+    ),
+    ("POST", "/v1/forward/power?units=us", {"helicopter": HELICOPTER, "speed": ["0 kt", "40 kt", "80 kt", "120 kt"]}),
+    ("POST", "/v1/forward/performance", {"helicopter": HELICOPTER, "atmosphere": {"altitude": 1000}}),
 ]
 
 

@@ -19,9 +19,9 @@ from .http.metrics import Metrics
 from .http.middleware import BodyGuardMiddleware, Lifecycle, RequestContextMiddleware
 from .http.routing import fastapi_route, operation_id
 from .rotor_cache import RotorCache
-from .routers import airfoils, axial, descent, design, ground_effect, health
+from .routers import airfoils, axial, descent, design, forward, ground_effect, health
 
-API_VERSION = "0.1.0"
+API_VERSION = "0.2.0"
 DESCRIPTION = """Rotor performance over HTTP: momentum and blade element analyses of rotors in axial flight,
 following P. P. Friedmann's AE 545 notes, *Aeromechanics of Rotary Wing Vehicles*.
 
@@ -76,7 +76,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     routes = [
         route
         for router in (health.router, axial.router, descent.router, ground_effect.router, design.router,
-                       airfoils.router)
+                       forward.router, airfoils.router)
         for route in router.routes
     ]
     app.router.routes[:0] = routes if settings.lean_routes else [fastapi_route(route) for route in routes]
