@@ -184,9 +184,9 @@ def _azimuth_knots(mu: np.ndarray, hinge_offset: float, reversed_flow: bool) -> 
     not occur is put at 3π/2, so that its segments shrink to nothing (the state is then constant over them)."""
     if not reversed_flow:
         return np.broadcast_to(_TAU_KNOTS, mu.shape + _TAU_KNOTS.shape)
-    safe = np.where(mu > 0, mu, 1.0)
-    hinge = np.where(mu > hinge_offset, np.arcsin(np.minimum(hinge_offset / safe, 1.0)), 0.5 * np.pi)
-    tip = np.where(mu > 1.0, np.arcsin(np.minimum(1.0 / safe, 1.0)), 0.5 * np.pi)
+    beyond_hinge, beyond_tip = mu > hinge_offset, mu > 1.0  # the divisions only where they are used (μ may be tiny)
+    hinge = np.where(beyond_hinge, np.arcsin(hinge_offset / np.where(beyond_hinge, mu, 1.0)), 0.5 * np.pi)
+    tip = np.where(beyond_tip, np.arcsin(1.0 / np.where(beyond_tip, mu, 1.0)), 0.5 * np.pi)
     zero, full = np.zeros_like(mu), np.full_like(mu, 2.0 * np.pi)
     return np.stack([zero, np.pi + hinge, np.pi + tip, 2.0 * np.pi - tip, 2.0 * np.pi - hinge, full], axis=-1)
 
@@ -242,18 +242,20 @@ def _stacked_transition(mu: np.ndarray, properties: FlapProperties, reversed_flo
     return _Transition(state[:4].T.reshape(n, 2, 2), state[4], steps, success)
 
 
-def _multipliers(matrices: np.ndarray):
+def _multipliers(matrices: np.ndarray, product=None):
     """Multipliers of the 2 × 2 matrices from their trace and determinant: (larger, smaller) for real pairs,
-    (Im > 0, Im < 0) for complex ones; plus the principal frequency ω_p = arg(Λ₊)/(2π) ∈ [0, 1/2] and a flag for
-    real pairs."""
+    (Im > 0, Im < 0) for complex ones; plus the principal frequency ω_p = arg(Λ₊)/(2π) ∈ [0, 1/2], a flag for
+    real pairs and the matrices' determinants. ``product``, if given, is det Φ by Liouville's formula (F15): the
+    entries' determinant cancels to roundoff where the damping makes it far smaller than their products."""
     trace = matrices[:, 0, 0] + matrices[:, 1, 1]
     det = matrices[:, 0, 0] * matrices[:, 1, 1] - matrices[:, 0, 1] * matrices[:, 1, 0]
-    discriminant = 0.25 * trace**2 - det
+    product = det if product is None else product
+    discriminant = 0.25 * trace**2 - product
     real = discriminant >= 0
     root = np.sqrt(np.abs(discriminant))
     first = np.where(real, 0.5 * trace + np.copysign(root, trace), 0.5 * trace + 1j * root)
     safe = np.where(first == 0, 1.0, first)
-    second = np.where(real, det / safe, np.conj(first))  # product = det (cancellation-free)
+    second = np.where(real, product / safe, np.conj(first))  # Λ₁Λ₂ = det Φ, free of the quadratic's cancellation
     principal = np.where(real, np.where(trace < 0, 0.5, 0.0), np.angle(first) / (2.0 * np.pi))
     return first.astype(complex), second.astype(complex), principal, real, det
 
@@ -389,14 +391,15 @@ def floquet_flap(properties: FlapProperties, advance_ratio, model: str = DEFAULT
     else:
         path = np.unique(flat)
     transition = _transition(path, properties, record.reversed_flow)
-    first, second, principal, real, det = _multipliers(transition.matrices)
+    log_product = -transition.damping_integral  # ln det Φ(2π), Eq. (F15)
+    identity = np.exp(log_product)
+    first, second, principal, real, det = _multipliers(transition.matrices, identity)
     if continue_branch:
         continued = _continued_frequency(principal, properties.hover_frequency)
     else:
         continued = principal
-    multipliers, exponents, exponents_continued = _ordered(first, second, principal, continued, real)
+    multipliers, exponents, exponents_continued = _ordered(first, second, principal, continued, real, log_product)
     where = np.searchsorted(path, flat)
-    identity = np.exp(-transition.damping_integral)
     shape = mu.shape
 
     def pick(values, tail=()):
@@ -411,15 +414,23 @@ def floquet_flap(properties: FlapProperties, advance_ratio, model: str = DEFAULT
         determinant_identity=pick(identity),
         stable=pick(np.log(modulus.max(axis=-1)) / (2.0 * np.pi) < NEUTRAL_BAND), locked=pick(real),
         hover_frequency=properties.hover_frequency, converged=transition.success, iterations=transition.steps,
-        residual=float(np.max(np.abs(det / identity - 1.0))) if path.size else 0.0,
+        residual=_determinant_residual(det, identity),
         branch=BRANCH_RULE, conventions=CONVENTIONS, assumptions=FLOQUET_ASSUMPTIONS,
         warnings=_floquet_warnings(record, flat),
     )
 
 
-def _ordered(first, second, principal, continued, real):
-    """Multipliers and exponents per path point, the one with continued Im ≥ 0 first (real pairs: larger first)."""
-    log_first, log_second = np.log(np.abs(first)) / (2.0 * np.pi), np.log(np.abs(second)) / (2.0 * np.pi)
+def _determinant_residual(det, identity) -> float:
+    """max |det Φ/exp(−∫c) − 1| over the points where exp(−∫c) does not underflow."""
+    resolved = identity > 0
+    return float(np.max(np.abs(det[resolved] / identity[resolved] - 1.0), initial=0.0))
+
+
+def _ordered(first, second, principal, continued, real, log_product):
+    """Multipliers and exponents per path point, the one with continued Im ≥ 0 first (real pairs: larger first).
+    A real pair's smaller exponent is (ln det Φ − ln|Λ₁|)/(2π), finite where Λ₂ underflows."""
+    log_first = np.log(np.abs(first)) / (2.0 * np.pi)
+    log_second = np.where(real, log_product / (2.0 * np.pi) - log_first, log_first)  # complex: |Λ₊| = |Λ₋|
     offset = continued - principal
     aligned = real | (np.abs(offset - np.round(offset)) < 1e-9)  # ω_c ≡ +ω_p: Λ₊ carries +iω_c
     lead = np.where(aligned, first, second)

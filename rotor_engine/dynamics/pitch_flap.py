@@ -57,6 +57,8 @@ SCAN_STEP = 0.01
 REAL_ROOT_TOLERANCE = 1e-9
 #: Largest |Re s| accepted at a refined boundary [per rev]; larger means a jump, not a crossing.
 BOUNDARY_RESIDUAL = 1e-8
+#: |Δ₃| below this fraction of the sum of its terms' magnitudes is roundoff, counted as 0 [-].
+HURWITZ_ROUNDOFF = 1e-12
 
 
 @dataclass(frozen=True)
@@ -308,6 +310,8 @@ def scan_crossings(function: Callable[[float], float], grid, values, xtol: float
     change = (positive[:-1] != positive[1:]) & np.isfinite(values[:-1]) & np.isfinite(values[1:])
     found = []
     for i in np.flatnonzero(change):
+        if (function(grid[i]) > 0) == (function(grid[i + 1]) > 0):
+            continue  # the batch and the point-by-point evaluations differ in sign: a function at roundoff level
         root, record = scipy.optimize.brentq(function, grid[i], grid[i + 1], xtol=xtol, full_output=True)
         found.append((float(root), bool(positive[i + 1]), record))
     return found
@@ -447,9 +451,13 @@ def _routh_hurwitz_boundary(blade, pitch_rate_aero, grid) -> tuple[float | None,
     """The highest ν_θ at which Δ₃ changes sign with every quartic coefficient positive, and ω there (the top of
     the grid must satisfy Routh–Hurwitz)."""
 
-    def determinant(nu):
+    def determinant(nu):  # Δ₃ within roundoff of its terms is 0 (a neutral mode at every ν_θ, e.g. no θ′ damping)
         a = characteristic_quartic(*pitch_flap_matrices(blade, nu, pitch_rate_aero))
-        return np.where(np.all(a > 0, axis=-1), -hurwitz_flutter_determinant(a), np.nan)
+        a4, a3, a2, a1, a0 = np.moveaxis(a, -1, 0)
+        delta = hurwitz_flutter_determinant(a)
+        terms = np.abs(a3 * a2 * a1) + np.abs(a4) * a1**2 + a3**2 * np.abs(a0)
+        delta = np.where(np.abs(delta) > HURWITZ_ROUNDOFF * terms, delta, 0.0)
+        return np.where(np.all(a > 0, axis=-1), -delta, np.nan)
 
     values = determinant(grid)
     crossings = scan_crossings(lambda nu: float(determinant(nu)), grid, values)
