@@ -22,17 +22,35 @@ class Settings(BaseSettings):
     max_station_points: int = Field(
         1_000_000, ge=1, description="Most radial stations x operating points in one BEMT request."
     )
-    max_work: int = Field(
-        100_000_000,
-        ge=1,
-        description="Most stations x operating points x solver iterations (the iteration cap) "
-        "in one request; refused with 422 before any work starts.",
-    )
     max_distribution_values: int = Field(
         200_000, ge=1, description="Most stations x operating points when the BEMT distribution is returned."
     )
     large_sweep_points: int = Field(
-        256, ge=1, description="Sweeps with more points run in a worker thread, off the event loop."
+        256, ge=1, description="Sweeps with more points run in a worker thread, off the event loop (the routers "
+        "that do not yet estimate their cost; the others follow heavy_workers)."
+    )
+    # --- the cost model and heavy work (service/cost.py, service/execution.py) ---
+    max_work: int = Field(
+        300_000_000,
+        ge=1,
+        description="Most work one request may cost, in the cost model's units (about 5 ns of CPU each on the CI "
+        "machine kind: the default is about 1.5 s); estimated from the request before any work starts, refused with "
+        "422 beyond.",
+    )
+    inline_work: int = Field(
+        500_000, ge=0, description="Requests estimated to cost more (parsing and the answer included) run in a "
+        "worker process, off the event loop."
+    )
+    heavy_workers: int = Field(2, ge=1, le=64, description="Worker processes for heavy requests, each running one.")
+    heavy_queue: int = Field(
+        4, ge=0, description="Heavy requests that may wait for a worker; beyond, 503 with Retry-After."
+    )
+    heavy_memory_bytes: int = Field(
+        1_073_741_824, ge=0, description="Most memory a worker may add to its idle size while it runs a request "
+        "(an address-space limit; 0: none); a request that needs more is answered 503."
+    )
+    heavy_timeout_seconds: float = Field(
+        60.0, ge=0, description="A heavy request still running after this is stopped and answered 503 (0: never)."
     )
     rotor_cache_entries: int = Field(
         256, ge=0, description="Engine rotors kept for requests that send the same rotor block (0: none)."

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 import logging
 from contextlib import asynccontextmanager
 
@@ -11,7 +12,7 @@ from fastapi.openapi.utils import get_openapi
 from fastapi_offline import FastAPIOffline
 from pythonjsonlogger.json import JsonFormatter
 
-from . import units
+from . import execution, units
 from .config import Settings, get_settings
 from .errors import install_handlers
 from .examples import add_to_openapi
@@ -55,6 +56,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
+        execution.start_workers(settings)
+        gc.freeze()  # what start-up built stays out of the collector's full passes (each took up to 0.4 s)
         app.state.lifecycle.ready = True
         yield
         app.state.lifecycle.ready = False

@@ -4,20 +4,28 @@ from __future__ import annotations
 
 import math
 
-from .. import convert
+from fastapi import Request
+
+from .. import convert, cost
 from ..errors import ProblemError
+from ..execution import answer
 from ..http.routing import topic_router
+from ..rotor_cache import RotorCache
 from ..schemas.airfoils import AirfoilParseRequest, AirfoilParseResponse, AirfoilTableData, GridSummary
 
 router = topic_router("airfoils", "/v1/airfoils")
 
 
 @router.post("/parse", response_model=AirfoilParseResponse, summary="Parse a C81 file or XFOIL polars")
-async def parse_airfoil(body: AirfoilParseRequest) -> AirfoilParseResponse:
+async def parse_airfoil(body: AirfoilParseRequest, request: Request) -> AirfoilParseResponse:
     """The table in the JSON form that every analysis accepts as {"table": ...}, its grids and derived section
     properties; a malformed file is a 422 naming the line and column."""
     if (body.c81 is None) == (body.xfoil is None):
         raise ProblemError.invalid_field("body", "give exactly one of c81 or xfoil")
+    return await answer(request, cost.airfoil_parse(body), _parsed, body)
+
+
+def _parsed(body: AirfoilParseRequest, rotors: RotorCache) -> AirfoilParseResponse:
     airfoil = convert.table_airfoil(body, None)
     tables = {name: getattr(airfoil, name) for name in ("lift", "drag", "moment") if getattr(airfoil, name) is not None}
     return AirfoilParseResponse(

@@ -5,14 +5,13 @@ from __future__ import annotations
 from fastapi import Query, Request
 
 from rotor_engine.axial import analysis
-from rotor_engine.rotor import Rotor
 
-from .. import convert
+from .. import convert, cost
 from ..adapter import fill
 from ..config import settings_of
-from ..execution import compute
+from ..execution import answer
 from ..http.routing import topic_router
-from ..rotor_cache import rotors_of
+from ..rotor_cache import RotorCache
 from ..schemas.axial import (
     BemtDistribution,
     BemtRequest,
@@ -28,8 +27,6 @@ from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
 
 UNITS = Query("si", description=UNITS_QUERY_DESCRIPTION)
 router = topic_router("axial flight", "/v1/axial")
-#: The answer's own air block, models and warnings, from an engine analysis.
-BEMT_ITERATION_CAP, TRIM_SOLVES = analysis.BEMT_ITERATION_CAP, analysis.TRIM_SOLVES
 
 
 def _common(found: analysis.Analysis, air, ignored: list[str] = ()) -> dict:
@@ -50,11 +47,12 @@ async def axial_momentum(body: MomentumRequest, request: Request, units: UnitSys
     whether momentum theory holds there (notes §1.1, §2.3, §2.5.3)."""
     settings = settings_of(request)
     points, sweep = convert.check_sweep(settings.max_sweep_points, thrust=body.thrust, climb_rate=body.climb_rate)
+    return await answer(request, cost.momentum(body, points, MomentumResponse), _momentum, body, sweep, units)
+
+
+def _momentum(body: MomentumRequest, sweep: bool, units: UnitSystem, rotors: RotorCache) -> MomentumResponse:
     air = convert.air_state(body.atmosphere)
-    found = await compute(
-        settings,
-        points,
-        analysis.axial_momentum,
+    found = analysis.axial_momentum(
         body.thrust,
         body.radius,
         air.density,
@@ -91,15 +89,17 @@ async def axial_blade_element(
     body: BladeElementRequest, request: Request, units: UnitSystem = UNITS
 ) -> BladeElementResponse:
     """Thrust, torque, power and figure of merit with uniform inflow (notes §2.1–2.4)."""
-    settings = settings_of(request)
-    points, sweep = _operating_points(settings, body)
+    points, sweep = _operating_points(settings_of(request), body)
+    return await answer(request, cost.blade_element(body, points, BladeElementResponse), _blade_element, body, sweep,
+                        units)
+
+
+def _blade_element(body: BladeElementRequest, sweep: bool, units: UnitSystem, rotors: RotorCache
+                   ) -> BladeElementResponse:
     air = convert.air_state(body.atmosphere)
-    rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
+    rotor = convert.rotor(body.rotor, body.airfoils, rotors)
     omega = convert.omega(body.rotor)
-    found = await compute(
-        settings,
-        points,
-        analysis.uniform_inflow,
+    found = analysis.uniform_inflow(
         rotor,
         omega,
         air.density,
@@ -132,12 +132,13 @@ async def axial_climb(body: ClimbRequest, request: Request, units: UnitSystem = 
     operating = body.climb_rate if body.climb_rate is not None else body.excess_power
     name = "climb_rate" if body.climb_rate is not None else "excess_power"
     points, sweep = convert.check_sweep(settings.max_sweep_points, **{name: operating})
+    return await answer(request, cost.climb(body, points, ClimbResponse), _climb, body, sweep, units)
+
+
+def _climb(body: ClimbRequest, sweep: bool, units: UnitSystem, rotors: RotorCache) -> ClimbResponse:
     air = convert.air_state(body.atmosphere)
-    rotor = None if body.rotor is None else convert.rotor(body.rotor, body.airfoils, rotors_of(request))
-    found = await compute(
-        settings,
-        points,
-        analysis.vertical_climb,
+    rotor = None if body.rotor is None else convert.rotor(body.rotor, body.airfoils, rotors)
+    found = analysis.vertical_climb(
         body.weight,
         body.radius,
         air.density,
@@ -170,27 +171,13 @@ async def axial_bemt(body: BemtRequest, request: Request, units: UnitSystem = UN
     (notes §2.4–2.5). A thrust or ct target trims the collective."""
     settings = settings_of(request)
     points, sweep = _operating_points(settings, body)
-    convert.check_work(settings.max_station_points, points * body.stations, "stations", "stations x operating points")
-    convert.check_work(
-        settings.max_work,
-        points * body.stations * BEMT_ITERATION_CAP * (TRIM_SOLVES if body.collective is None else 1),
-        "stations",
-        "stations x operating points x iterations",
-    )
-    if body.include_distribution:
-        convert.check_work(
-            settings.max_distribution_values,
-            points * body.stations,
-            "include_distribution",
-            "stations x operating points with the distribution returned (set it false for totals only)",
-        )
-    # the whole answer, JSON-ready, is built off the event loop for large sweeps
-    rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
-    return await compute(settings, points, _bemt_answer, body, rotor, sweep, units)
+    estimate = cost.bemt(settings, body, points, BemtResponse, BemtDistribution)
+    return await answer(request, estimate, _bemt, body, sweep, units)
 
 
-def _bemt_answer(body: BemtRequest, rotor: Rotor, sweep: bool, units: UnitSystem) -> dict:
+def _bemt(body: BemtRequest, sweep: bool, units: UnitSystem, rotors: RotorCache) -> BemtResponse:
     air = convert.air_state(body.atmosphere)
+    rotor = convert.rotor(body.rotor, body.airfoils, rotors)
     omega = convert.omega(body.rotor)
     found = analysis.bemt(
         rotor,

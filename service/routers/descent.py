@@ -8,12 +8,12 @@ from fastapi import Query, Request
 from rotor_engine.axial import analysis
 from rotor_engine.inflow import induced_velocity
 
-from .. import convert
+from .. import convert, cost
 from ..adapter import fill
 from ..config import settings_of
-from ..execution import compute
+from ..execution import answer
 from ..http.routing import topic_router
-from ..rotor_cache import rotors_of
+from ..rotor_cache import RotorCache
 from ..schemas.descent import (
     AutorotationDistribution,
     AutorotationRequest,
@@ -43,10 +43,15 @@ def _common(found: analysis.Analysis, air, ignored: list[str] = ()) -> dict:
     summary="The universal induced-velocity curve v/v_h against V_c/v_h",
 )
 async def induced_velocity_curve(
+    request: Request,
     model: induced_velocity.InducedVelocityModelName = Query("johnson_quartic", description="Induced-velocity model."),
     points: int = Query(701, ge=2, le=10_000, description="Number of points from x = -4 to 3 [-]."),
 ) -> InducedVelocityCurveResponse:
     """v/v_h over climb, hover, vortex ring, turbulent wake and windmill brake (notes §2.5.3, Fig. 2.18)."""
+    return await answer(request, cost.induced_velocity_curve(points), _curve, model, points)
+
+
+def _curve(model: str, points: int, rotors: RotorCache) -> InducedVelocityCurveResponse:
     curve = induced_velocity.universal_curve(model, points)
     return InducedVelocityCurveResponse(
         model=model,
@@ -68,9 +73,13 @@ async def partial_power_descent(
     body: PartialPowerRequest, request: Request, units: UnitSystem = UNITS
 ) -> PartialPowerResponse:
     """Every steady descent rate for a power (or C_Q) and weight, with its flight state (notes §2.6.1)."""
+    return await answer(request, cost.partial_power(body), _partial_power, body, units)
+
+
+def _partial_power(body: PartialPowerRequest, units: UnitSystem, rotors: RotorCache) -> PartialPowerResponse:
     air = convert.air_state(body.atmosphere)
     found = analysis.partial_power(
-        convert.rotor(body.rotor, body.airfoils, rotors_of(request)),
+        convert.rotor(body.rotor, body.airfoils, rotors),
         convert.omega(body.rotor),
         air.density,
         body.weight,
@@ -107,12 +116,15 @@ async def vertical_autorotation(
     settings = settings_of(request)
     limit = min(settings.max_sweep_points, analysis.AUTOROTATION_MAX_POINTS)
     points, sweep = convert.check_sweep(limit, collective=body.collective)
+    estimate = cost.autorotation(settings, body, points, AutorotationResponse, AutorotationDistribution)
+    return await answer(request, estimate, _autorotation, body, sweep, units)
+
+
+def _autorotation(body: AutorotationRequest, sweep: bool, units: UnitSystem, rotors: RotorCache
+                  ) -> AutorotationResponse:
     air = convert.air_state(body.atmosphere)
-    rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
-    found = await compute(
-        settings,
-        points,
-        analysis.vertical_autorotation,
+    rotor = convert.rotor(body.rotor, body.airfoils, rotors)
+    found = analysis.vertical_autorotation(
         body.method,
         rotor,
         air.density,
@@ -151,14 +163,14 @@ async def vertical_autorotation(
 @router.post("/v1/axial/envelope", response_model=EnvelopeResponse, summary="Vertical flight envelope at T = W")
 async def vertical_envelope(body: EnvelopeRequest, request: Request, units: UnitSystem = UNITS) -> EnvelopeResponse:
     """Collective, power and induced velocity from deep descent to fast climb, states marked (notes §2.2–2.6)."""
-    settings = settings_of(request)
-    points, _ = convert.check_sweep(settings.max_sweep_points, climb_rate=body.climb_rate)
+    points, _ = convert.check_sweep(settings_of(request).max_sweep_points, climb_rate=body.climb_rate)
+    return await answer(request, cost.envelope(body, points, EnvelopeResponse), _envelope, body, units)
+
+
+def _envelope(body: EnvelopeRequest, units: UnitSystem, rotors: RotorCache) -> EnvelopeResponse:
     air = convert.air_state(body.atmosphere)
-    rotor = convert.rotor(body.rotor, body.airfoils, rotors_of(request))
-    found = await compute(
-        settings,
-        points,
-        analysis.vertical_envelope,
+    rotor = convert.rotor(body.rotor, body.airfoils, rotors)
+    found = analysis.vertical_envelope(
         rotor,
         convert.omega(body.rotor),
         air.density,

@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
-from fastapi import Query
+from fastapi import Query, Request
 
 from rotor_engine.axial import analysis
 
-from .. import convert
+from .. import convert, cost
 from ..adapter import fill
+from ..execution import answer
 from ..http.routing import topic_router
+from ..rotor_cache import RotorCache
 from ..schemas.common import SpanTable
 from ..schemas.design import DesignedRotor, OptimumHoverRotorRequest, OptimumHoverRotorResponse
 from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
@@ -22,8 +24,14 @@ router = topic_router("design", "/v1/design")
     response_model=OptimumHoverRotorResponse,
     summary="Optimum hovering rotor: uniform inflow at the best lift-to-drag angle",
 )
-async def optimum_hover_rotor(body: OptimumHoverRotorRequest, units: UnitSystem = UNITS) -> OptimumHoverRotorResponse:
+async def optimum_hover_rotor(
+    body: OptimumHoverRotorRequest, request: Request, units: UnitSystem = UNITS
+) -> OptimumHoverRotorResponse:
     """Chord and twist of the rotor whose every section works at α_opt with uniform inflow (notes §2.5.1)."""
+    return await answer(request, cost.design(body), _design, body, units)
+
+
+def _design(body: OptimumHoverRotorRequest, units: UnitSystem, rotors: RotorCache) -> OptimumHoverRotorResponse:
     air = convert.air_state(body.atmosphere)
     found = analysis.optimum_hover_rotor(
         body.blade_count,

@@ -6,10 +6,12 @@ from fastapi import Query, Request
 
 from rotor_engine.axial import analysis
 
-from .. import convert
+from .. import convert, cost
 from ..adapter import fill
 from ..config import settings_of
+from ..execution import answer
 from ..http.routing import topic_router
+from ..rotor_cache import RotorCache
 from ..schemas.ground_effect import GroundEffectRequest, GroundEffectResponse
 from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
 
@@ -27,7 +29,12 @@ async def ground_effect_ratios(
 ) -> GroundEffectResponse:
     """K₁ = T/T∞ at constant power and the induced-power ratio at constant thrust (notes §2.5.2)."""
     settings = settings_of(request)
-    _, sweep = convert.check_sweep(settings.max_sweep_points, height=body.height, forward_speed=body.forward_speed)
+    points, sweep = convert.check_sweep(settings.max_sweep_points, height=body.height, forward_speed=body.forward_speed)
+    return await answer(request, cost.ground_effect(points, GroundEffectResponse), _ground_effect, body, sweep, units)
+
+
+def _ground_effect(body: GroundEffectRequest, sweep: bool, units: UnitSystem, rotors: RotorCache
+                   ) -> GroundEffectResponse:
     air = convert.air_state(body.atmosphere)
     found = analysis.ground_effect(
         body.radius,

@@ -126,7 +126,8 @@ def _send_sweeps(base: str, count: int) -> None:
 
 @pytest.mark.server
 def test_two_workers_metrics_add_up_and_their_directory_is_removed(tmp_path):
-    base, process = _start_server(ROTOR_WORKERS="2", ROTOR_LARGE_SWEEP_POINTS="10000", TMPDIR=str(tmp_path))
+    base, process = _start_server(ROTOR_WORKERS="2", ROTOR_LARGE_SWEEP_POINTS="10000", ROTOR_INLINE_WORK="1000000000",
+                                  TMPDIR=str(tmp_path))  # the sweeps stay on each worker's event loop
     try:
         (directory,) = tmp_path.glob("rotor-metrics-*")  # made by the server for its workers
         sent = 0
