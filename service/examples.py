@@ -21,6 +21,10 @@ HELICOPTER = {
     "transmission_efficiency": 0.97,
     "available_power": 700000,
 }
+#: Its main rotor with twist and flap properties, and the trim geometry (docs/physics/trim.md, case T3).
+FORWARD_ROTOR = {**HELICOPTER["main_rotor"], "twist": -8.0, "lock_number": 8}
+TRIM_HELICOPTER = {**HELICOPTER, "main_rotor": FORWARD_ROTOR, "induced_power_factor": 1.15, "hub_height": 1.375,
+                   "cg": {"forward": 0.055}, "tail_rotor": {"arm": 6.6, "height": 1.1}}
 
 # A small C81 table in fixed columns (3 Mach numbers x 5 angles), as CAMRAD/RCAS write them.
 C81_TEXT = f"{'EXAMPLE 0012-LIKE':<30}030503050305\n" + "".join(
@@ -106,6 +110,39 @@ EXAMPLES = [
     ),
     ("POST", "/v1/forward/power?units=us", {"helicopter": HELICOPTER, "speed": ["0 kt", "40 kt", "80 kt", "120 kt"]}),
     ("POST", "/v1/forward/performance", {"helicopter": HELICOPTER, "atmosphere": {"altitude": 1000}}),
+    (
+        "POST",
+        "/v1/forward/rotor",
+        {"rotor": FORWARD_ROTOR, "advance_ratio": 0.19, "shaft_angle": 1.9, "collective": 7.6, "theta_1c": 0.4,
+         "theta_1s": -3.6, "induced_power_factor": 1.15},
+    ),
+    ("POST", "/v1/trim", {"helicopter": TRIM_HELICOPTER, "speed": [20, 40, 60]}),
+    (
+        "POST",
+        "/v1/dynamics/flap",
+        {"rotor": {**ROTOR, "lock_number": 8.0, "flap_frequency": 1.07, "pitch_flap_coupling": 15.0},
+         "collective": 8.0, "theta_1s": -2.0, "ct": 0.006},
+    ),
+    ("POST", "/v1/stability/flap-floquet", {"lock_number": 8.0, "advance_ratio": [0.3, 1.4, 2.0]}),
+    (
+        "POST",
+        "/v1/stability/pitch-flap",
+        {"lock_number": 8.0, "chord_ratio": 0.06, "radius_of_gyration": 0.25, "center_of_gravity_offset": 0.1,
+         "torsion_frequency": 4.0},
+    ),
+    (
+        "POST",
+        "/v1/stability/typical-section",
+        {"elastic_axis": -0.2, "static_unbalance": 0.1, "mass_ratio": 20, "radius_of_gyration_squared": 0.24,
+         "frequency_ratio": 0.4, "max_reduced_speed": 3.5, "speed_step": 0.5, "semichord": 0.5,
+         "pitch_frequency": "600 rpm"},
+    ),
+    (
+        "POST",
+        "/v1/stability/flap-lag",
+        {"lock_number": 5.0, "solidity": 0.05, "flap_frequency": 1.15, "structural_coupling": 0.0,
+         "lag_frequency": [1.0, 1.2, 1.6], "collective": 17.2, "find_boundary": True},
+    ),
 ]
 
 

@@ -20,7 +20,7 @@ from .http.metrics import Metrics
 from .http.middleware import BodyGuardMiddleware, Lifecycle, RequestContextMiddleware
 from .http.routing import fastapi_route, operation_id
 from .rotor_cache import RotorCache
-from .routers import airfoils, axial, descent, design, forward, ground_effect, health
+from .routers import airfoils, axial, descent, design, dynamics, forward, forward_rotor, ground_effect, health, trim
 
 API_VERSION = "0.2.0"
 DESCRIPTION = """Rotor performance over HTTP: momentum and blade element analyses of rotors in axial flight,
@@ -79,7 +79,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     routes = [
         route
         for router in (health.router, axial.router, descent.router, ground_effect.router, design.router,
-                       forward.router, airfoils.router)
+                       forward.router, forward_rotor.router, trim.router, dynamics.router, airfoils.router)
         for route in router.routes
     ]
     app.router.routes[:0] = routes if settings.lean_routes else [fastapi_route(route) for route in routes]
