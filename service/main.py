@@ -8,6 +8,7 @@ from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
+from fastapi.middleware.gzip import GZipMiddleware
 from fastapi.openapi.utils import get_openapi
 from fastapi_offline import FastAPIOffline
 from pythonjsonlogger.json import JsonFormatter
@@ -16,6 +17,7 @@ from . import execution, units
 from .config import Settings, get_settings
 from .errors import install_handlers
 from .examples import add_to_openapi
+from .formats import FormatMiddleware, declare_formats
 from .http.metrics import Metrics
 from .http.middleware import BodyGuardMiddleware, Lifecycle, RequestContextMiddleware
 from .http.routing import fastapi_route, operation_id
@@ -84,16 +86,20 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     ]
     app.router.routes[:0] = routes if settings.lean_routes else [fastapi_route(route) for route in routes]
     app.add_middleware(BodyGuardMiddleware, max_body_bytes=settings.max_body_bytes)
+    app.add_middleware(FormatMiddleware, routes=app.routes)  # CSV, plots, 406, unknown query parameters
     if settings.cors_origins:
         app.add_middleware(
             CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["GET", "POST"], allow_headers=["*"]
         )
+    # Answers of 4 KB and more, at zlib's default level; PNG is compressed already (and one excluded type, not
+    # starlette's fourteen, keeps the per-request cost down: it normalises the list for every request).
+    app.add_middleware(GZipMiddleware, minimum_size=4096, compresslevel=6, exclude_content_types=("image/png",))
     app.add_middleware(RequestContextMiddleware, metrics=app.state.metrics, lifecycle=app.state.lifecycle)
 
     def openapi() -> dict:
         if app.openapi_schema is None:
-            app.openapi_schema = add_to_openapi(get_openapi(
-                title=app.title, version=app.version, description=app.description, routes=app.routes))
+            app.openapi_schema = declare_formats(add_to_openapi(get_openapi(
+                title=app.title, version=app.version, description=app.description, routes=app.routes)), app.routes)
         return app.openapi_schema
 
     app.openapi = openapi
