@@ -5,6 +5,7 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 
@@ -23,28 +24,36 @@ def _free_port() -> int:
 
 
 def _start_server(**env_extra: str) -> tuple[str, subprocess.Popen]:
-    """``python -m service`` on a free loopback port, as the README starts it; waits for /readyz."""
+    """``python -m service`` on a free loopback port, as the README starts it, in a process group of its own (its
+    workers with it); waits for /readyz. Its output goes to a file: a pipe nobody reads would block the server when
+    full, and one held open by an orphaned worker would block the reader."""
     port = _free_port()
     env = dict(os.environ, ROTOR_HOST="127.0.0.1", ROTOR_PORT=str(port), ROTOR_LOG_LEVEL="WARNING", **env_extra)
-    process = subprocess.Popen(
-        [sys.executable, "-m", "service"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE
-    )
+    output = tempfile.TemporaryFile()
+    process = subprocess.Popen([sys.executable, "-m", "service"], env=env, stdout=output, stderr=subprocess.STDOUT,
+                               start_new_session=True)
+    process.output = output
     base = f"http://127.0.0.1:{port}"
-    deadline = time.monotonic() + 30
-    while time.monotonic() < deadline:
+    deadline = time.monotonic() + 90  # a guard against a server that never starts (a loaded machine is slow)
+    while time.monotonic() < deadline and process.poll() is None:
         try:
             if httpx.get(f"{base}/readyz", timeout=1).status_code == 200:
                 return base, process
         except httpx.TransportError:
             time.sleep(0.1)
-    process.kill()
-    pytest.fail(f"server did not start: {process.stderr.read().decode()[-2000:]}")
+    _stop(process)
+    output.seek(0)
+    pytest.fail(f"server did not start: {output.read().decode(errors='replace')[-2000:]}")
 
 
 def _stop(process: subprocess.Popen) -> None:
-    if process.poll() is None:
-        process.kill()
-        process.wait(10)
+    """Kill the server and every process of its group (workers, forkservers) that is still running."""
+    process.poll()
+    try:
+        os.killpg(process.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    process.wait(10)
 
 
 @pytest.fixture(scope="module")
@@ -75,7 +84,8 @@ def test_real_server_answers_physics_and_problems(server):
 
 
 def test_real_server_counts_a_chunked_body_that_also_declares_a_length(server):
-    """A small Content-Length beside Transfer-Encoding: chunked must not let a body past the size limit."""
+    """A small Content-Length beside Transfer-Encoding: chunked must not let a body past the size limit: refused as
+    ambiguous framing (400, httptools, RFC 9112 §6.3) or counted and refused as too large (413, h11)."""
     base, _ = server
     host, port = base.removeprefix("http://").split(":")
     head = (b"POST /v1/axial/momentum HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
@@ -89,7 +99,7 @@ def test_real_server_counts_a_chunked_body_that_also_declares_a_length(server):
             connection.sendall(b"0\r\n\r\n")
         except OSError:  # the server may answer and close before the whole body is sent
             pass
-        assert connection.recv(64).startswith(b"HTTP/1.1 413")
+        assert connection.recv(64).startswith((b"HTTP/1.1 400", b"HTTP/1.1 413"))
 
 
 def test_sigterm_finishes_in_flight_requests_and_exits_cleanly(server):
@@ -110,7 +120,8 @@ def test_sigterm_finishes_in_flight_requests_and_exits_cleanly(server):
     assert len(results[0].json()["ct"]) == 10_000
     # uvicorn shuts down gracefully, then re-raises the captured SIGTERM: exit status 0 or -SIGTERM
     assert process.wait(30) in (0, -signal.SIGTERM)
-    assert b"Traceback" not in process.stderr.read()
+    process.output.seek(0)
+    assert b"Traceback" not in process.output.read()
 
 
 def test_sigterm_drains_before_shutting_down():
