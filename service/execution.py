@@ -23,9 +23,11 @@ from __future__ import annotations
 import asyncio
 import atexit
 import concurrent.futures
+import logging
 import math
 import multiprocessing
 import os
+import sys
 import threading
 import warnings
 from collections.abc import Callable
@@ -44,8 +46,11 @@ from .errors import problem_response
 from .rotor_cache import rotors_of
 from .worker import Failure
 
+LOG = logging.getLogger("rotor_service.execution")
 #: Requests a worker runs before it is replaced (a bound on heap fragmentation).
 TASKS_PER_WORKER = 32
+#: The longest the first worker of a pool may take to start [s] (the forkserver imports the service first).
+START_SECONDS = 60
 #: How often a heavy request checks that its client is still connected [s].
 DISCONNECT_POLL_SECONDS = 0.1
 #: The status nginx logs for a client that closed its connection before the answer (the client sees nothing).
@@ -129,6 +134,7 @@ class HeavyWork:
         self.admitted: list[Cost] = []  # running and waiting (only the event loop's thread touches it)
         self._pool: pebble.ProcessPool | None = None
         self._started = False
+        self._broken = False  # the workers failed to start once: do not pay for another try on every request
         self._lock = threading.Lock()
 
     @property
@@ -144,7 +150,10 @@ class HeavyWork:
             return _busy(request, self.retry_after())
         self.admitted.append(cost)
         try:
-            pool = self._pool if self._running() else await asyncio.to_thread(self.start)
+            try:
+                pool = self._pool if self._running() else await asyncio.to_thread(self.start)
+            except RuntimeError:
+                return await _in_a_thread(request, function, args)
             job = (function, args, list(warnings.filters))
             outcome = await _outcome(request, pool.schedule(worker.perform, job, timeout=self.settings.timeout or None))
         finally:
@@ -165,15 +174,22 @@ class HeavyWork:
         its own at the workers' lower priority, which the forkserver and the pool's threads inherit, so it does not
         compete with the event loop for a core."""
         with self._lock:
-            if not self._running():
+            if not self._running() and not self._broken:
                 starter = threading.Thread(target=self._create, name="heavy-work-start")
                 starter.start()
                 starter.join()
             if not self._running():
+                if not self._broken:
+                    LOG.error("the heavy-request workers did not start (is the serving program's main module "
+                              "importable and guarded by `if __name__ == '__main__':`?): heavy requests run in "
+                              "threads of the server instead")
+                self._broken = True
                 raise RuntimeError("the heavy-request workers did not start")
             return self._pool
 
     def _create(self) -> None:
+        if not _main_module_importable():
+            return
         os.nice(worker.NICENESS)  # this thread only (Linux), and what it starts
         context = multiprocessing.get_context("forkserver")
         context.set_forkserver_preload(["service.main", "service.worker"])  # the service loaded, once
@@ -182,7 +198,12 @@ class HeavyWork:
             (self.settings.memory_bytes, self.settings.rotor_cache_entries, self.settings.rotor_cache_bytes),
             context=context,
         )
-        self._pool.schedule(worker.release_memory).result()  # a worker is up
+        try:
+            self._pool.schedule(worker.release_memory).result(timeout=START_SECONDS)  # a worker is up
+        except Exception:  # noqa: BLE001 - any reason the first worker died: logged, the pool stopped
+            LOG.exception("the first heavy-request worker did not start")
+            self._pool.stop()
+            return
         self._started = True
 
     def stop(self) -> None:
@@ -191,6 +212,13 @@ class HeavyWork:
         if pool is not None:
             pool.stop()
             pool.join(timeout=10)
+
+
+def _main_module_importable() -> bool:
+    """Whether a forkserver's workers can set up the main module as multiprocessing does: by its file, so a program
+    read from standard input or run with ``-c`` cannot start them (an interactive session can)."""
+    path = getattr(sys.modules["__main__"], "__file__", None)
+    return path is None or os.path.isfile(path)
 
 
 async def _outcome(request: Request, future: concurrent.futures.Future) -> bytes | Failure | None:
@@ -211,6 +239,13 @@ async def _outcome(request: Request, future: concurrent.futures.Future) -> bytes
         return waiting.result()
     except BaseException as error:  # noqa: BLE001 - the pool's own errors: a time limit, a worker that died
         return Failure.of(error)
+
+
+async def _in_a_thread(request: Request, function: Callable[..., Any], args: tuple) -> BaseModel:
+    """The degraded mode when the workers cannot start (a program that serves the app from an unguarded or
+    unnamed main module, which the forkserver cannot import): the request in a thread of the server, with an
+    error in the log. It is answered, but numpy holds the GIL for much of it: the event loop may be slowed."""
+    return await run_in_threadpool(function, *args, rotors=rotors_of(request))
 
 
 def _busy(request: Request, retry_after: int) -> Response:

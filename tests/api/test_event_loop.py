@@ -69,6 +69,16 @@ async def test_a_worker_answers_byte_for_byte_as_inline():
         assert _without_request_id(a) == _without_request_id(b)
 
 
+async def test_workers_that_cannot_start_leave_the_requests_answered_in_a_thread(monkeypatch, caplog):
+    """A program read from standard input cannot start forkserver workers: the answers are inline's, not 500s."""
+    monkeypatch.setattr(execution, "_main_module_importable", lambda: False)
+    settings = Settings(**HEAVY, heavy_workers=1, heavy_queue=3)  # a pool of its own: none started before
+    inline = await _post_all(Settings(inline_work=10**15, log_level="WARNING"), ANSWERS[:2])
+    degraded = await _post_all(settings, ANSWERS[:2])
+    assert [r.content for r in degraded] == [r.content for r in inline]
+    assert "did not start" in caplog.text
+
+
 async def test_beyond_the_running_and_queued_cap_a_503_with_retry_after():
     app = create_app(Settings(**HEAVY, heavy_workers=1, heavy_queue=1))
     async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://test", timeout=120) as c:
