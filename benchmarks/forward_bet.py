@@ -4,12 +4,14 @@
     .venv/bin/python benchmarks/forward_bet.py [--points 1000] [--rounds 7]
 
 Case: 72 azimuths × 24 Gauss stations, periodic flapping with H = 12 harmonics, reversed flow, tangential drag,
-linear airfoil, linear twist, prescribed uniform inflow, a 1,000-point sweep in advance ratio. Printed: the engine's
-time per operating point in the sweep, the same for a minimal hand-written numpy version of the same model (defined
-below: no checks, no diagnostics, no outputs beyond C_T, C_H, C_Y, C_Q and β, what a careful engineer would write in
-a notebook), their ratio, and the engine's single-point time (with and without the stall search). Each figure is
-the best of --rounds runs; the baseline and the engine alternate, so a shared machine's drift affects both alike.
-The two agree to rounding (checked).
+linear airfoil, linear twist, prescribed uniform inflow, a 1,000-point sweep in advance ratio. Printed, against the
+goals of the forward-flight issue: (a) the engine's time per operating point in the sweep and that of a minimal
+hand-written numpy version of the same model (defined below: no checks, no diagnostics, no outputs beyond C_T, C_H,
+C_Y, C_Q and β, what a careful engineer would write in a notebook), and their ratio (goal ≤ 1.2); (b) the engine's
+time for one converged point with periodic flapping (goal < 1 ms), beside the minimal version's for the same point
+(what a single point costs on this machine at all); (c) the sweep's time per point (goal < 150 µs); with and
+without the stall search. Each figure is the best of --rounds runs; the baseline and the engine alternate, so a
+shared machine's drift affects both alike. The two agree to rounding (checked).
 """
 
 from __future__ import annotations
@@ -77,19 +79,15 @@ def best_time(function, rounds: int) -> float:
     return min(times)
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--points", type=int, default=1000)
-    parser.add_argument("--rounds", type=int, default=7)
-    args = parser.parse_args()
-
+def rows(points: int = 1000, rounds: int = 7) -> list[tuple[str, str]]:
+    """Every row of this benchmark (for benchmarks/run.py's table)."""
     from rotor_engine.airfoils import LinearAirfoil
     from rotor_engine.forward.bet import forward_rotor
     from rotor_engine.rotor import Rotor, linear_twist, tapered_chord
 
     rotor = Rotor(RADIUS, BLADES, tapered_chord(SOLIDITY * np.pi * RADIUS / BLADES), linear_twist(TWIST), 0.0,
                   LinearAirfoil(LIFT_SLOPE, (DRAG, 0.0, 0.0)))
-    mu = np.linspace(0.05, 0.45, args.points)
+    mu = np.linspace(0.05, 0.45, points)
     controls = dict(collective=np.radians(8.0), theta_1c=np.radians(1.0), theta_1s=np.radians(-4.0))
     lam = 0.03
 
@@ -98,24 +96,45 @@ def main() -> None:
                              radial_points=STATIONS, harmonics=HARMONICS, diagnostics=diagnostics, **controls)
 
     ours, theirs = engine(mu), minimal_forward_bet(mu, lam=lam, **controls)
+    assert np.all(ours.converged) and ours.iterations == 1  # linear: one Newton step, then the check
     agreement = max(np.max(np.abs(getattr(ours, name) - value) / np.max(np.abs(value)))
                     for name, value in zip(("ct", "ch", "cy", "cq", "flap_harmonics"), theirs, strict=True))
     engine_times, baseline_times = [], []
-    for _ in range(args.rounds):  # alternate, so both see the same machine
+    for _ in range(rounds):  # alternate, so both see the same machine
         baseline_times.append(best_time(lambda: minimal_forward_bet(mu, lam=lam, **controls), 1))
         engine_times.append(best_time(lambda: engine(mu), 1))
     sweep, baseline = min(engine_times), min(baseline_times)
-    single = best_time(lambda: engine(0.3), 20 * args.rounds)
-    single_diagnostics = best_time(lambda: engine(0.3, diagnostics=True), 20 * args.rounds)
-    sweep_diagnostics = best_time(lambda: engine(mu, diagnostics=True), args.rounds)
-    per_point = 1e6 / args.points
-    print(f"forward BET, {AZIMUTHS} x {STATIONS} grid, H = {HARMONICS}, {args.points}-point sweep "
-          f"(best of {args.rounds}); engine and minimal numpy agree to {agreement:.1e} (relative)")
-    print(f"  engine            {sweep * per_point:8.1f} us/point")
-    print(f"  minimal numpy     {baseline * per_point:8.1f} us/point")
-    print(f"  ratio             {sweep / baseline:8.2f} (engine / minimal)")
-    print(f"  with stall search {sweep_diagnostics * per_point:8.1f} us/point")
-    print(f"  single point      {single * 1e6:8.1f} us ({single_diagnostics * 1e6:.1f} us with the stall search)")
+    one = np.array([0.3])
+    single, single_baseline = [], []
+    for _ in range(rounds):
+        single_baseline.append(best_time(lambda: minimal_forward_bet(one, lam=lam, **controls), 20))
+        single.append(best_time(lambda: engine(0.3), 20))
+    single, single_baseline = min(single), min(single_baseline)
+    single_diagnostics = best_time(lambda: engine(0.3, diagnostics=True), 20 * rounds)
+    sweep_diagnostics = best_time(lambda: engine(mu, diagnostics=True), rounds)
+    per_point = 1e6 / points
+    label = f"forward BET {AZIMUTHS} x {STATIONS}, H = {HARMONICS}"
+    return [
+        (f"{label}, {points}-point sweep: engine per point (goal < 150 us)", f"{sweep * per_point:.1f} us"),
+        (f"{label}, same sweep: minimal hand-written numpy per point", f"{baseline * per_point:.1f} us"),
+        (f"{label}: engine ÷ minimal numpy, sweep (goal <= 1.2)", f"{sweep / baseline:.2f}"),
+        (f"{label}: engine and minimal numpy agree to (relative)", f"{agreement:.1e}"),
+        (f"{label}, sweep with the stall search: per point", f"{sweep_diagnostics * per_point:.1f} us"),
+        (f"{label}, single converged point (goal < 1 ms)", f"{single * 1e6:.0f} us"),
+        (f"{label}, single point: minimal numpy (the machine's floor)", f"{single_baseline * 1e6:.0f} us"),
+        (f"{label}, single point with the stall search", f"{single_diagnostics * 1e6:.0f} us"),
+    ]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--points", type=int, default=1000)
+    parser.add_argument("--rounds", type=int, default=7)
+    args = parser.parse_args()
+    table = rows(args.points, args.rounds)
+    width = max(len(name) for name, _ in table)
+    for name, value in table:
+        print(f"{name:<{width}}  {value}")
 
 
 if __name__ == "__main__":

@@ -346,26 +346,27 @@ def _points(advance_ratio, collective, theta_1c, theta_1s, lock_number, flap_fre
         values = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in given))
     except ValueError:
         raise RotorEngineError("operating variables must broadcast to one shape", parameter="advance_ratio") from None
-    for name, value in zip(names, values, strict=True):
-        if name != "inflow_ratio" or inflow_ratio is not None:
-            if not np.all(np.isfinite(value)):
-                raise OutsideValidityError(f"{name} must be finite", parameter=name)
-    mu, _, _, _, gamma, nu, _, _, alpha = values
-    if np.any(mu < 0.0):
+    shape = values[0].shape
+    rows = np.array(values, dtype=float).reshape(len(names), -1)  # one (9, P) array: one check per condition
+    finite = np.isfinite(rows).all(axis=-1)
+    for name, ok in zip(names, finite.tolist(), strict=True):
+        if not ok and (name != "inflow_ratio" or inflow_ratio is not None):
+            raise OutsideValidityError(f"{name} must be finite", parameter=name)
+    mu, _, _, _, gamma, nu, _, _, alpha = rows
+    if (mu < 0.0).any():
         raise OutsideValidityError("advance ratio must be non-negative", parameter="advance_ratio",
                                    indices=offending_indices(mu < 0.0))
-    if np.any(mu > MAX_ADVANCE_RATIO):
+    if (mu > MAX_ADVANCE_RATIO).any():
         raise OutsideValidityError(f"mu_out_of_range: the numerical model holds up to mu = {MAX_ADVANCE_RATIO}",
                                    parameter="advance_ratio", indices=offending_indices(mu > MAX_ADVANCE_RATIO))
-    if np.any(gamma <= 0.0):
+    if (gamma <= 0.0).any():
         raise OutsideValidityError("Lock number must be positive", parameter="lock_number")
-    if np.any(nu < 1.0):
+    if (nu < 1.0).any():
         raise OutsideValidityError("flap frequency must be at least 1 /rev (e = 0 with a root spring)",
                                    parameter="flap_frequency")
-    if np.any(np.abs(alpha) >= 0.5 * np.pi):
+    if (np.abs(alpha) >= 0.5 * np.pi).any():
         raise OutsideValidityError("shaft angle must lie within ±90°", parameter="shaft_angle")
-    shape = values[0].shape
-    return _Points(*(np.ascontiguousarray(v, dtype=float).ravel() for v in values)), shape
+    return _Points(*rows), shape
 
 
 def _options(rotor, *, inflow_ratio, shaft_angle, induced_power_factor, inflow_model, inflow_plane,
@@ -826,7 +827,9 @@ def _solve(options: _Options, points: _Points) -> _Solution:
     flap_block = None
     for iteration in range(1, options.max_iterations + 1):
         evaluation = _evaluate(options, points, grid, tilt, z)
-        norm = np.maximum(np.abs(evaluation.residual).max(-1), np.abs(evaluation.betz_residual))
+        norm = np.abs(evaluation.residual).max(-1)
+        if betz is not None:
+            norm = np.maximum(norm, np.abs(evaluation.betz_residual))
         done = norm <= options.tolerance
         if done.all():
             return _Solution(z, grid, tilt, evaluation, done, iteration - 1, norm)
@@ -834,16 +837,21 @@ def _solve(options: _Options, points: _Points) -> _Solution:
             flap_block = _flap_block(options, points, evaluation.slopes)
         jacobian = _jacobian(options, points, tilt, evaluation, flap_block)
         worse = (norm > previous_norm) & ~done
-        step = np.where(worse[:, None], 0.5 * step, 0.0)  # backtrack: half the last step
         new = ~worse & ~done
-        if new.all():
+        if new.all():  # the common case: a full Newton step everywhere
             step = _newton_step(jacobian, evaluation.residual)
-        elif new.any():
-            step[new] = _newton_step(jacobian[new], evaluation.residual[new])
-        if not exact:
-            step *= _step_scale(step, new, options.basis.size)
-        z = z + np.where(worse[:, None], -step, step)
-        previous_norm = np.where(worse, previous_norm, norm)
+            if not exact:
+                step *= _step_scale(step, new, options.basis.size)
+            z = z + step
+            previous_norm = norm
+        else:
+            step = np.where(worse[:, None], 0.5 * step, 0.0)  # backtrack: half the last step
+            if new.any():
+                step[new] = _newton_step(jacobian[new], evaluation.residual[new])
+            if not exact:
+                step *= _step_scale(step, new, options.basis.size)
+            z = z + np.where(worse[:, None], -step, step)
+            previous_norm = np.where(worse, previous_norm, norm)
         if betz is not None:  # a new B moves the stations: residuals on the old grid no longer compare
             upper = np.where(done, upper, betz(evaluation.ct, options.rotor.blade_count))
             _check_upper(options, upper)
@@ -962,6 +970,9 @@ def reversed_flow_area(advance_ratio, root_cutout=0.0):
     """
     mu = np.asarray(advance_ratio, dtype=float)
     x0 = float(root_cutout)
+    if x0 == 0.0 and (mu <= 1.0).all():
+        area = 0.25 * mu * mu  # the whole circle on the blade (u₀ = 0, u₁ = π/2)
+        return area[()] if area.ndim == 0 else area
     u0 = np.where(mu > x0, np.arcsin(x0 / np.where(mu > x0, mu, 1.0)), 0.5 * np.pi)  # arcsin min(1, x₀/μ)
     u1 = np.where(mu > 1.0, np.arcsin(1.0 / np.where(mu > 1.0, mu, 1.0)), 0.5 * np.pi)  # arcsin min(1, 1/μ)
     u1 = np.maximum(u1, u0)
@@ -1177,7 +1188,8 @@ def _result(options: _Options, points: _Points, shape: tuple[int, ...], blocks: 
     planes = reference_planes(hub_plane(o["shaft"], o["mean"], o["ch"], o["cy"], o["t1c"], o["t1s"], o["b1c"],
                                         o["b1s"]), o["mu"], o["ct"], o["kp"])
     flags = rotor_flags(np.zeros_like(mu) if options.reversed_flow else mu,  # reversed flow is modelled when on
-                        flat["ct_over_sigma"], (points.collective, b0, b1c, b1s, points.theta_1c, points.theta_1s),
+                        flat["ct_over_sigma"], (np.stack([points.collective, b0, b1c, b1s, points.theta_1c,
+                                                          points.theta_1s]),),
                         flat["shaft"] if options.angle_given else None,
                         flat["max_alpha"] if options.diagnostics else None, options.stall_angle, flat.get("mach"))
     extra = [WAKE_SKEW_REVERSED if w == "wake_skew_above_90" else w for b in blocks for w in b["_warnings"]]

@@ -441,17 +441,20 @@ def rotor_flags(advance_ratio, ct_over_sigma, angles, plane_angle=None, max_angl
     advancing_tip_mach : array_like, optional
         (1 + μ)ΩR/c [-] (``compressibility`` above 0.9).
     """
+    def above(value, limit):  # value > limit anywhere: one comparison and one reduction
+        return bool((np.asarray(value) > limit).any())
+
     flags = []
-    if np.any(np.asarray(advance_ratio) > REVERSED_FLOW_ADVANCE_RATIO):
+    if above(advance_ratio, REVERSED_FLOW_ADVANCE_RATIO):
         flags.append(REVERSED_FLOW)
-    if max_angle_of_attack is not None and np.any(np.asarray(max_angle_of_attack) > stall_angle):
+    if max_angle_of_attack is not None and above(max_angle_of_attack, stall_angle):
         flags.append(BLADE_STALL)
-    if np.any(np.asarray(ct_over_sigma) > HIGH_BLADE_LOADING):
+    if above(ct_over_sigma, HIGH_BLADE_LOADING):
         flags.append(HIGH_LOADING)
-    if advancing_tip_mach is not None and np.any(np.asarray(advancing_tip_mach) > COMPRESSIBILITY_MACH):
+    if advancing_tip_mach is not None and above(advancing_tip_mach, COMPRESSIBILITY_MACH):
         flags.append(COMPRESSIBILITY)
-    large = any(np.any(np.abs(np.asarray(a)) > LARGE_ANGLE) for a in angles)
-    if large or (plane_angle is not None and np.any(np.abs(np.asarray(plane_angle)) > LARGE_PLANE_ANGLE)):
+    large = any(above(np.abs(a), LARGE_ANGLE) for a in angles)
+    if large or (plane_angle is not None and above(np.abs(plane_angle), LARGE_PLANE_ANGLE)):
         flags.append(LARGE_ANGLES)
     return tuple(flags)
 
