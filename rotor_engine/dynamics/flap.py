@@ -20,6 +20,7 @@ import numpy as np
 
 from rotor_engine.dynamics.eigen import EigenSolution, modes
 from rotor_engine.errors import NoSolutionError, OutsideValidityError, RotorEngineError, require
+from rotor_engine.rotor import REFERENCE_STATION
 
 #: Name of the hover model, returned with every answer.
 HOVER_MODEL = "rigid_flap_hover"
@@ -242,11 +243,12 @@ class FlapProperties:
 
 def flap_properties(*, lock_number=None, flap_inertia=None, blade_mass_per_length=None, flap_frequency=None,
                     flap_spring=None, hinge_offset=0.0, pitch_flap_coupling=0.0, rotor=None, air_density=None,
-                    omega=None) -> FlapProperties:
+                    omega=None, chord=None) -> FlapProperties:
     """Flap properties from whichever inputs the caller has (notes §3.1–3.5; ``docs/physics/flap-dynamics.md`` §1).
 
     Exactly one of ``lock_number``, ``flap_inertia`` and ``blade_mass_per_length`` sets γ (the last two need
-    ``rotor`` and ``air_density``: γ = ρacR⁴/I_b with c = c(0.75) and a the airfoil's lift-curve slope); at most
+    ``rotor`` and ``air_density``: γ = ρacR⁴/I_b with c = ``chord``, default c(0.75), and a the airfoil's
+    lift-curve slope); at most
     one of ``flap_frequency`` and ``flap_spring`` sets ν_β (a spring needs I_b and ``omega``:
     ν_β² = 1 + 3e/(2(1 − e)) + K_β/(I_bΩ²), the uniform blade's offset term); with neither, the hinge offset alone
     sets ν_β. A given γ with ``rotor`` and ``air_density`` also gives I_b = ρacR⁴/γ.
@@ -273,6 +275,9 @@ def flap_properties(*, lock_number=None, flap_inertia=None, blade_mass_per_lengt
         ρ [kg/m³].
     omega : float, optional
         Rotor speed Ω [rad/s] (needed with ``flap_spring``).
+    chord : float, optional
+        Reference chord c of γ = ρacR⁴/I_b [m]; default c(0.75). The forward-flight blade element model normalises
+        its flap moment by the thrust-weighted chord σπR/b and passes that (equal to c(0.75) for a linear taper).
 
     Returns
     -------
@@ -290,10 +295,10 @@ def flap_properties(*, lock_number=None, flap_inertia=None, blade_mass_per_lengt
                                                         hinge_offset))
     if lock_number is None:
         _check_positive(flap_inertia, "flap_inertia")
-        lock_number = _lock_constant(rotor, air_density, given[0]) / flap_inertia  # γ = ρacR⁴/I_b, Eq. (F3)
+        lock_number = _lock_constant(rotor, air_density, given[0], chord) / flap_inertia  # γ = ρacR⁴/I_b, (F3)
     elif rotor is not None and air_density is not None:
         _check_positive(lock_number, "lock_number")
-        flap_inertia = _lock_constant(rotor, air_density, "lock_number") / lock_number  # I_b = ρacR⁴/γ, Eq. (F3)
+        flap_inertia = _lock_constant(rotor, air_density, "lock_number", chord) / lock_number  # I_b = ρacR⁴/γ, (F3)
     if flap_frequency is None:
         spring_ratio = 0.0
         if flap_spring is not None:
@@ -656,14 +661,15 @@ def _hover_warnings(properties, beta_0, response, alpha, stall_angle, rotor) -> 
     return tuple(warnings)
 
 
-def _lock_constant(rotor, air_density, parameter: str) -> float:
-    """ρacR⁴ [kg·m²] of a rotor (chord c(0.75), the airfoil's lift-curve slope a), so that γ = ρacR⁴/I_b."""
+def _lock_constant(rotor, air_density, parameter: str, chord=None) -> float:
+    """ρacR⁴ [kg·m²] of a rotor (chord ``chord``, default c(0.75); the airfoil's lift-curve slope a), so that
+    γ = ρacR⁴/I_b."""
     rotor = _rotor(rotor, parameter)
     if air_density is None:
         raise RotorEngineError(f"{parameter} needs the air density to convert between the Lock number and the flap "
                                "inertia", parameter="air_density")
-    return float(lock_number(air_density, rotor.airfoil.lift_curve_slope, float(rotor.chord(0.75)), rotor.radius,
-                             1.0))
+    chord = float(rotor.chord(REFERENCE_STATION)) if chord is None else chord
+    return float(lock_number(air_density, rotor.airfoil.lift_curve_slope, chord, rotor.radius, 1.0))
 
 
 def _rotor(rotor, parameter: str):

@@ -25,7 +25,7 @@ from ..errors import ProblemError
 from ..execution import answer
 from ..http.routing import topic_router
 from ..rotor_cache import RotorCache
-from ..schemas.common import RotorSpec, SpanTable
+from ..schemas.common import FLAP_PROPERTIES, RotorSpec, SpanTable
 from ..schemas.dynamics import (
     EigenSolutionOut,
     Exponent,
@@ -51,11 +51,10 @@ from ..units import UNITS_QUERY_DESCRIPTION, UnitSystem
 UNITS = Query("si", description=UNITS_QUERY_DESCRIPTION)
 router = topic_router("blade dynamics and stability", "/v1")
 
-#: The rotor block's flap-property fields, as the engine's flap_properties names them.
-FLAP_FIELDS = ("lock_number", "flap_inertia", "blade_mass_per_length", "flap_frequency", "flap_spring")
-#: Engine arguments of the hover flap analysis → the request field that carries them.
+#: Engine arguments of the hover flap analysis → the request field that carries them (the rotor block's flap
+#: properties carry the names of the engine's flap_properties).
 FLAP_PARAMETERS = {
-    **{name: f"rotor.{name}" for name in (*FLAP_FIELDS, "hinge_offset", "pitch_flap_coupling")},
+    **{name: f"rotor.{name}" for name in (*FLAP_PROPERTIES, "omega")},
     "cyclic_cosine": "theta_1c",
     "cyclic_sine": "theta_1s",
     "stall_angle": "rotor.airfoil",
@@ -161,12 +160,9 @@ def _hover_flap(body: FlapRequest, rotor: Rotor, air_density: float, omega: floa
     spec = body.rotor
     if isinstance(spec.twist, SpanTable):
         raise ProblemError.invalid_field("rotor.twist", "the flap analysis takes a linear twist (a number)")
-    flap_inputs = {name: getattr(spec, name, None) for name in FLAP_FIELDS}  # the engine checks which are given
-    flap_inputs |= {"hinge_offset": spec.hinge_offset or 0.0,
-                    "pitch_flap_coupling": math.radians(spec.pitch_flap_coupling)}
     try:
         return analysis.hover_flap(
-            rotor, air_density, omega, flap_inputs=flap_inputs, collective=convert.radians(body.collective),
+            rotor, air_density, omega, flap_inputs=spec.flap_inputs(), collective=convert.radians(body.collective),
             theta_1c=convert.radians(body.theta_1c), theta_1s=convert.radians(body.theta_1s),
             twist=math.radians(spec.twist), inflow_ratio=_array(body.inflow_ratio),
             thrust_coefficient=_array(body.ct), thrust=_array(body.thrust),

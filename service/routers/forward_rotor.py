@@ -88,21 +88,18 @@ class FlapValues:
 
 
 def flap_values(spec: RotorSpec, rotor: Rotor, air_density: float, path: str = "rotor") -> FlapValues:
-    """γ (given, or ρac̄R⁴/I_b with the thrust-weighted chord c̄ = σπR/b), ν_β (given, from the hinge offset of a
-    uniform blade, or 1) and K_P = tan δ₃ of a rotor block (notes §3.1–3.5)."""
-    if spec.lock_number is not None:
-        gamma = spec.lock_number
-    elif spec.flap_inertia is not None:
-        chord = rotor.solidity * math.pi * rotor.radius / rotor.blade_count
-        gamma = float(flap.lock_number(air_density, rotor.airfoil.lift_curve_slope, chord, rotor.radius,
-                                       spec.flap_inertia))
-    else:
-        raise ProblemError.invalid_field(f"{path}.lock_number", "forward flight needs lock_number or flap_inertia")
-    if spec.hinge_offset is not None:
-        nu = float(flap.rotating_flap_frequency(spec.hinge_offset))
-    else:
-        nu = 1.0 if spec.flap_frequency is None else spec.flap_frequency
-    return FlapValues(gamma, nu, math.tan(math.radians(spec.pitch_flap_coupling)))
+    """γ, ν_β and K_P = tan δ₃ of a rotor block by the engine's resolver :func:`flap.flap_properties`, the one the
+    hover flap analysis uses (notes §3.1–3.5; ``docs/physics/flap-dynamics.md`` (F1)–(F3)): γ given, or
+    ρac̄R⁴/I_b with I_b given or mR³(1 − e)³/3 of a uniform blade; ν_β given, or from the hinge offset and the
+    spring, or 1. The reference chord is the thrust-weighted c̄ = σπR/b, the one the numerical model normalises
+    its flap moment by (``docs/physics/forward-bet.md``); c(0.75R) for a linear taper."""
+    omega = convert.omega(spec) if spec.omega is not None or spec.tip_speed is not None else None
+    try:
+        properties = flap.flap_properties(**spec.flap_inputs(), rotor=rotor, air_density=air_density, omega=omega,
+                                          chord=rotor.solidity * math.pi * rotor.radius / rotor.blade_count)
+    except RotorEngineError as error:
+        raise ProblemError.invalid_field(f"{path}.{error.parameter}", error.message) from None
+    return FlapValues(properties.lock_number, properties.flap_frequency, properties.pitch_flap_ratio)
 
 
 def closed_form_blade(rotor: Rotor, values: FlapValues, path: str = "rotor") -> BladeProperties:

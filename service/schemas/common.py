@@ -5,6 +5,7 @@ Units at the API: SI for dimensional values (stated in each description), degree
 
 from __future__ import annotations
 
+import math
 from typing import Annotated
 
 from pydantic import ConfigDict, Field, model_validator
@@ -170,7 +171,12 @@ class SpanTable(ApiModel):
 
 
 #: The rotor block's flap properties, which only the forward-flight and dynamics analyses read.
-FLAP_PROPERTIES = ("lock_number", "flap_inertia", "flap_frequency", "hinge_offset", "pitch_flap_coupling")
+FLAP_SETTERS = ("lock_number", "flap_inertia", "blade_mass_per_length", "flap_frequency", "flap_spring")
+FLAP_PROPERTIES = (*FLAP_SETTERS, "hinge_offset", "pitch_flap_coupling")
+#: Each group sets one flap property; at most one field of a group may be given (the Lock number's group, the flap
+#: frequency's: a spring and a hinge offset go together, ν_β² = 1 + 3e/(2(1 − e)) + K_β/(I_bΩ²)).
+FLAP_ALTERNATIVES = (("lock_number", "flap_inertia", "blade_mass_per_length"), ("flap_frequency", "hinge_offset"),
+                     ("flap_frequency", "flap_spring"))
 
 
 class RotorSpec(ApiModel):
@@ -215,24 +221,47 @@ class RotorSpec(ApiModel):
     )
     # Flap properties: used in forward flight (rotor loads and trim), ignored elsewhere.
     lock_number: float | None = Field(
-        None, gt=0, le=50, description="Lock number γ = ρacR⁴/I_b at the operating density [-]; or give flap_inertia."
+        None, gt=0, le=50, description="Lock number γ = ρacR⁴/I_b at the operating density [-]; or give flap_inertia "
+        "or blade_mass_per_length."
     )
     flap_inertia: quantity(
         "kg*m**2",
-        "Blade flap inertia about the hinge I_b [kg m^2], giving γ = ρacR⁴/I_b at the operating density (c the "
-        "thrust-weighted chord σπR/b, a the airfoil's lift-curve slope); or give lock_number",
+        "Blade flap inertia about the hinge I_b [kg m^2], giving γ = ρacR⁴/I_b at the operating density (a the "
+        "airfoil's lift-curve slope; c the thrust-weighted chord σπR/b in forward flight and trim, c(0.75R) in the "
+        "hover flap analysis: the same for a linear taper); or give lock_number or blade_mass_per_length",
         example="1000 slug*ft**2",
         optional=True,
         gt=0,
         le=1e7,
     ) = None
+    blade_mass_per_length: quantity(
+        "kg/m",
+        "Mass per unit length m of a uniform blade from the hinge to the tip [kg/m], giving I_b = mR³(1 − e)³/3 "
+        "(e the hinge_offset, default 0) and γ = ρacR⁴/I_b as with flap_inertia; or give lock_number or "
+        "flap_inertia",
+        example="0.5 lb/ft",
+        optional=True,
+        gt=0,
+        le=1e4,
+    ) = None
     flap_frequency: float | None = Field(
         None, ge=1, le=3, description="Rotating flap frequency ν_β [/rev]; default 1 (articulated); or give "
-        "hinge_offset."
+        "hinge_offset and/or flap_spring."
     )
+    flap_spring: quantity(
+        "N*m/rad",
+        "Flap spring at the hinge K_β [N m/rad], giving ν_β² = 1 + 3e/(2(1 − e)) + K_β/(I_bΩ²) for a uniform blade "
+        "with the hinge_offset e (default 0); needs omega or tip_speed and the flap inertia (given, from "
+        "blade_mass_per_length, or I_b = ρacR⁴/γ from lock_number); or give flap_frequency",
+        example="20000 ft*lbf/rad",
+        optional=True,
+        ge=0,
+        le=1e9,
+    ) = None
     hinge_offset: float | None = Field(
-        None, ge=0, lt=0.5, description="Flap hinge offset e [fraction of R], giving ν_β² = 1 + 3e/(2(1 − e)) for a "
-        "uniform blade (the hinge itself is modelled at the centre with that ν_β); or give flap_frequency."
+        None, ge=0, lt=0.5, description="Flap hinge offset e [fraction of R], giving ν_β² = 1 + 3e/(2(1 − e)) "
+        "(+ K_β/(I_bΩ²) with flap_spring) for a uniform blade (in forward flight the hinge itself is modelled at the "
+        "centre with that ν_β); or give flap_frequency."
     )
     pitch_flap_coupling: quantity(
         "deg", "Pitch–flap coupling angle δ₃ [deg]: blade pitch θ = θ_con − tan(δ₃)β", example="0.5 rad", gt=-90, lt=90
@@ -250,12 +279,20 @@ class RotorSpec(ApiModel):
                          for name in ("omega", "tip_speed") if name in given]
         return warnings
 
+    def flap_inputs(self) -> dict:
+        """The flap properties given, as the keyword arguments of the engine's one resolver
+        ``rotor_engine.dynamics.flap.flap_properties`` (absent ones None, the hinge offset 0, δ₃ in radians)."""
+        inputs = {name: getattr(self, name) for name in FLAP_SETTERS}
+        return inputs | {"hinge_offset": self.hinge_offset or 0.0,
+                         "pitch_flap_coupling": math.radians(self.pitch_flap_coupling)}
+
     @model_validator(mode="after")
     def _one_flap_way(self) -> RotorSpec:
-        for first, second in (("lock_number", "flap_inertia"), ("flap_frequency", "hinge_offset")):
-            if getattr(self, first) is not None and getattr(self, second) is not None:
+        for group in FLAP_ALTERNATIVES:
+            given = [name for name in group if getattr(self, name) is not None]
+            if len(given) > 1:
                 raise PydanticCustomError("flap_exclusive", "give {first} or {second}, not both",
-                                          {"first": first, "second": second})
+                                          {"first": given[0], "second": given[1]})
         return self
 
     @model_validator(mode="after")
