@@ -14,10 +14,19 @@
 3. BEMT, 1,000 collectives × 50 stations in one call: time per operating point, ÷ a plain per-point
    Python loop over the same engine, ÷ a minimal hand-written numpy BEMT of the same case, and the
    single-point time.
-4. Optional (--peer): the same BEMT case in the fastest installable peer BEM code from PyPI (dynbem, in a
+4. Forward flight (benchmarks/forward_performance.py): the 10,000-speed power curve, the ceilings and the Glauert
+   sweep against a minimal numpy Newton.
+5. The forward-flight numerical BET (benchmarks/forward_bet.py): 72 × 24 grid, H = 12, a 1,000-point sweep per
+   point ÷ a minimal hand-written numpy version of the same model (goal ≤ 1.2), the single converged point (goal
+   < 1 ms) and the sweep per point (goal < 150 µs).
+6. Trim (benchmarks/trim.py): a 100-speed closed and a 20-speed numerical trim sweep, engine time per trimmed
+   point, and POST /v1/trim ÷ the engine.
+7. Blade dynamics (benchmarks/dynamics.py): a 200-point Floquet μ sweep and a 20-lag-frequency flap–lag boundary
+   map, engine time per point beside minimal baselines, and the dynamics cost model's estimates ÷ measured.
+8. Optional (--peer): the same BEMT case in the fastest installable peer BEM code from PyPI (dynbem, in a
    throwaway venv under /tmp), time per operating point ours ÷ peer and the C_T agreement
    (benchmarks/peer_bem.py).
-5. Optional (--load): the load test of benchmarks/load_test.py, for --load-seconds seconds: a mix of
+9. Optional (--load): the load test of benchmarks/load_test.py, for --load-seconds seconds: a mix of
    single-point requests on 64 connections, latency percentiles, errors, dropped, and SIGTERM under load.
 """
 
@@ -228,6 +237,9 @@ def main() -> None:
     rows = [("machine", f"{os.cpu_count()} cores, Python {sys.version.split()[0]}, numpy {np.__version__}")]
     rows += sweep_vs_engine()
     rows += bemt_batched()
+    from benchmarks import dynamics, forward_bet, forward_performance, trim
+    for benchmark in (forward_performance, forward_bet, trim, dynamics):
+        rows += benchmark.rows()
     rows += service_vs_bare(args.duration, args.connections, args.rounds)
     if args.peer:
         from benchmarks.peer_bem import peer_rows

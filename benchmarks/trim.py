@@ -73,11 +73,8 @@ async def closed_and_service_times(sweep, rounds: int) -> tuple[float, float, ob
     return min(engine_times), min(service_times), found
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--rounds", type=int, default=3)
-    args = parser.parse_args()
-
+def rows(rounds: int = 3) -> list[tuple[str, str]]:
+    """Every row of this benchmark (for benchmarks/run.py's table)."""
     from rotor_engine.forward.closed_form import BladeProperties
     from rotor_engine.forward.trim import TrimHelicopter, trim, trim_sweep
 
@@ -85,21 +82,33 @@ def main() -> None:
     helicopter = TrimHelicopter(blade=blade, weight=WEIGHT, radius=RADIUS, tip_speed=TIP_SPEED,
                                 flat_plate_area=FLAT_PLATE, induced_power_factor=KAPPA, hub_height=HUB_HEIGHT)
     closed, service, closed_sweep = asyncio.run(closed_and_service_times(
-        lambda: trim_sweep(helicopter, CLOSED_SPEEDS, RHO), args.rounds))
+        lambda: trim_sweep(helicopter, CLOSED_SPEEDS, RHO), rounds))
     numerical, numerical_sweep = best_time(lambda: trim_sweep(helicopter, NUMERICAL_SPEEDS, RHO,
-                                                              rotor_model="numerical"), args.rounds)
-    single, _ = best_time(lambda: trim(helicopter, 40.0, RHO), 10 * args.rounds)
-    for name, found in (("closed", closed_sweep), ("numerical", numerical_sweep)):
-        assert not found.failures, f"{name} sweep: {found.failures}"
-    print(f"trim, reference aircraft (best of {args.rounds})")
-    for name, seconds, found in (("closed, 100 speeds", closed, closed_sweep),
-                                 ("numerical, 20 speeds", numerical, numerical_sweep)):
+                                                              rotor_model="numerical"), rounds)
+    single, _ = best_time(lambda: trim(helicopter, 40.0, RHO), 10 * rounds)
+    table = []
+    for name, seconds, found in (("closed, 100-speed sweep", closed, closed_sweep),
+                                 ("numerical, 20-speed sweep", numerical, numerical_sweep)):
+        if found.failures:
+            raise RuntimeError(f"trim {name}: {found.failures}")
         evaluations = np.mean([p.iterations for p in found.points])
-        print(f"  {name:22s} {seconds / len(found.points) * 1e3:8.2f} ms/trimmed point "
-              f"({evaluations:.1f} residual evaluations per point)")
-    print(f"  single closed trim     {single * 1e3:8.2f} ms (40 m/s)")
-    print(f"  POST /v1/trim          {service / closed:8.2f} x the engine's time for the 100-speed closed sweep "
-          f"({service:.2f} s)")
+        table.append((f"trim {name}: engine per trimmed point",
+                      f"{seconds / len(found.points) * 1e3:.2f} ms ({evaluations:.1f} residual evaluations "
+                      "per point)"))
+    table += [("trim, single closed point (40 m/s)", f"{single * 1e3:.2f} ms"),
+              ("trim, POST /v1/trim of the closed sweep ÷ the engine's",
+               f"{service / closed:.2f} ({service:.2f} s)")]
+    return table
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=3)
+    args = parser.parse_args()
+    table = rows(args.rounds)
+    width = max(len(name) for name, _ in table)
+    for name, value in table:
+        print(f"{name:<{width}}  {value}")
 
 
 if __name__ == "__main__":
