@@ -21,6 +21,9 @@ MIN_TIP_SPEED = 1.0
 MIN_CHORD = 1e-3
 #: Largest twist magnitude accepted, numeric or in a table [deg].
 MAX_TWIST = 60.0
+#: The one range of every control angle a request takes (collective θ_0.75 and the cyclic θ₁c, θ₁s) [deg], so a
+#: control one endpoint accepts no other refuses: see :func:`control_angle`.
+CONTROL_ANGLE_RANGE = (-45.0, 45.0)
 
 
 class ApiModel(BaseModel):
@@ -182,3 +185,12 @@ def sweep(
     return Annotated[
         python_type, PlainValidator(validate), WithJsonSchema(schema, mode="validation"), Field(description=description)
     ]
+
+
+def control_angle(description: str, *, optional: bool = False, example: str = "0.1 rad") -> Any:
+    """A control angle input (collective θ_0.75, cyclic θ₁c or θ₁s) [deg]: a number, a string with units or a list
+    (a sweep) within :data:`CONTROL_ANGLE_RANGE`, the same range and the same refusal on every endpoint.
+    ``description`` says what the angle is; the unit and the range are appended."""
+    low, high = CONTROL_ANGLE_RANGE
+    return sweep(f"{description} [deg], {low:g} to {high:g}: a number or a list (a sweep)", ge=low, le=high,
+                 optional=optional, unit="deg", example=example)

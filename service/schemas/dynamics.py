@@ -21,7 +21,7 @@ from rotor_engine.dynamics.typical_section import AERODYNAMICS
 
 from ..sweeps import PerPoint, PerPointFlag, SweepValidity
 from .airfoils import NamedAirfoils
-from .base import output
+from .base import control_angle, output
 from .common import ApiModel, AtmosphereOut, AtmosphereSpec, ResponseModel, RotorSpec, quantity, sweep
 
 FloquetModelName = Literal[tuple(FLOQUET_MODELS)]
@@ -93,28 +93,21 @@ Bands = list[list[float]]
 
 # --- POST /v1/dynamics/flap -----------------------------------------------------------------------------------------
 
-CyclicPitch = "[deg]; a number or a list (sweep)."
-
-
 class FlapRequest(ApiModel):
     """Hover flap dynamics of a rotor (notes §3.1–3.6.3): eigenvalues, coning, the 1/rev response to cyclic pitch and
-    the steady hub moments. The rotor block gives the flap properties: lock_number or flap_inertia, flap_frequency or
-    hinge_offset, pitch_flap_coupling; omega or tip_speed for frequencies in Hz and dimensional moments. collective,
-    theta_1c, theta_1s and the inflow are operating variables (lists of equal lengths)."""
+    the steady hub moments. The rotor block gives the flap properties: lock_number, flap_inertia or
+    blade_mass_per_length; flap_frequency, or hinge_offset and/or flap_spring; pitch_flap_coupling; omega or
+    tip_speed for frequencies in Hz and dimensional moments (and for a flap_spring). collective, theta_1c,
+    theta_1s and the inflow are operating variables (lists of equal lengths)."""
 
     rotor: RotorSpec
     airfoils: NamedAirfoils | None = Field(
         None, description="Named airfoils that rotor.airfoil (or its sections) can reference as {'ref': name}."
     )
     atmosphere: AtmosphereSpec | None = Field(None, description="Air; ISA sea level when absent.")
-    collective: sweep(
-        "Control collective at 0.75R, θ.75 = θ₀ + 0.75θ_tw " + CyclicPitch, ge=-45, le=45, unit="deg",
-        example="0.14 rad",
-    )
-    theta_1c: sweep("Lateral cyclic θ₁c (pitch at ψ = 0, downwind) " + CyclicPitch, ge=-45, le=45, unit="deg",
-                    example="0.02 rad") = 0.0
-    theta_1s: sweep("Longitudinal cyclic θ₁s (pitch at ψ = 90°, advancing) " + CyclicPitch, ge=-45, le=45,
-                    unit="deg", example="-0.03 rad") = 0.0
+    collective: control_angle("Control collective at 0.75R, θ.75 = θ₀ + 0.75θ_tw", example="0.14 rad")
+    theta_1c: control_angle("Lateral cyclic θ₁c (pitch at ψ = 0, downwind)", example="0.02 rad") = 0.0
+    theta_1s: control_angle("Longitudinal cyclic θ₁s (pitch at ψ = 90°, advancing)", example="-0.03 rad") = 0.0
     inflow_ratio: sweep("Uniform inflow ratio λ, positive down [-]; or give ct or thrust.", ge=-1, le=1,
                         optional=True) = None
     ct: sweep("Thrust coefficient C_T = T/(ρA(ΩR)²) for the hover momentum inflow λ = √(C_T/2) [-].", ge=0,
@@ -424,9 +417,7 @@ class FlapLagRequest(ApiModel):
         ge=0, le=1, description="Structural coupling R, the fraction of the flexibility outboard of the pitch "
         "bearing [-]."
     )
-    collective: sweep(
-        "Collective θ [deg], in [0, 45]; a number or a list (sweep).", gt=-90, lt=90, unit="deg", example="0.3 rad"
-    )
+    collective: control_angle("Collective θ", example="0.3 rad")
     inflow: InflowModelName = Field(
         "uniform",
         description="uniform (momentum with the blade-element thrust of an untwisted blade; default) or "

@@ -13,7 +13,7 @@ from rotor_engine.numerics.harmonics import EXTRA_POINTS, POINTS_PER_HARMONIC
 
 from ..sweeps import PerPoint, PerPointFlag, SweepValidity
 from .airfoils import NamedAirfoils
-from .base import output
+from .base import control_angle, output
 from .common import AnalysisResponse, ApiModel, AtmosphereSpec, ResponseModel, RotorSpec, sweep
 from .forward import LinearInflowModelName
 
@@ -101,8 +101,9 @@ ANGLE_EXAMPLE = "0.05 rad"
 class ForwardRotorRequest(RotorModelOptions):
     """A rotor in forward flight at given controls (notes §2.10–2.12). The operating variables (advance_ratio or
     speed, shaft_angle, inflow_ratio, collective, theta_1c, theta_1s) are numbers or lists of equal lengths. The
-    rotor block needs omega or tip_speed and lock_number or flap_inertia. Give inflow_ratio (prescribed uniform
-    inflow) or leave it out for Glauert's momentum inflow on the computed thrust (then shaft_angle is needed)."""
+    rotor block needs omega or tip_speed and lock_number, flap_inertia or blade_mass_per_length. Give inflow_ratio
+    (prescribed uniform inflow) or leave it out for Glauert's momentum inflow on the computed thrust (then
+    shaft_angle is needed)."""
 
     rotor: RotorSpec
     airfoils: NamedAirfoils | None = Field(
@@ -132,12 +133,10 @@ class ForwardRotorRequest(RotorModelOptions):
     induced_power_factor: float = Field(
         1.0, ge=1, le=3, description="Induced-power factor κ of the momentum inflow, λ_i = κ(λ′ − λ_c) [-]."
     )
-    collective: sweep("Collective pitch θ at 0.75R (control value) [deg].", ge=-20, le=40, unit="deg",
-                      example=ANGLE_EXAMPLE)
-    theta_1c: sweep("Lateral cyclic θ₁c (cos ψ), hub plane, control value [deg].", ge=-30, le=30, unit="deg",
-                    example=ANGLE_EXAMPLE) = 0.0
-    theta_1s: sweep("Longitudinal cyclic θ₁s (sin ψ), hub plane, control value [deg]; negative is forward stick.",
-                    ge=-30, le=30, unit="deg", example=ANGLE_EXAMPLE) = 0.0
+    collective: control_angle("Collective pitch θ at 0.75R (control value)", example=ANGLE_EXAMPLE)
+    theta_1c: control_angle("Lateral cyclic θ₁c (cos ψ), hub plane, control value", example=ANGLE_EXAMPLE) = 0.0
+    theta_1s: control_angle("Longitudinal cyclic θ₁s (sin ψ), hub plane, control value (negative is forward stick)",
+                            example=ANGLE_EXAMPLE) = 0.0
     control_plane: PlaneName = Field(
         "hub",
         description="Reference plane of the given shaft_angle and inflow_ratio: hub (default), tip_path or "

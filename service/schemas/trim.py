@@ -40,8 +40,8 @@ class TailRotorSpec(ApiModel):
 
 class TrimHelicopterSpec(HelicopterSpec):
     """The helicopter block of the forward-flight endpoints, with the geometry trim needs; the main rotor's flap
-    properties (lock_number or flap_inertia, flap_frequency or hinge_offset, pitch_flap_coupling) come from its
-    rotor block."""
+    properties (lock_number, flap_inertia or blade_mass_per_length; flap_frequency, or hinge_offset and/or
+    flap_spring; pitch_flap_coupling) come from its rotor block."""
 
     hub_height: quantity(
         "m", "Height h of the main-rotor hub above the c.g. [m]; positive for an articulated rotor (ν_β = 1), whose "

@@ -445,11 +445,16 @@ async def test_critical_collectives_six_digits_and_the_three_quarter_inflow_page
 
 async def test_collective_outside_hover_thrust_is_null_in_a_sweep_and_422_alone(client):
     body = await _post(client, FLAP_LAG, {**HINGELESS, "structural_coupling": 0.0, "lag_frequency": 1.2,
-                                          "collective": [10.0, -2.0, 50.0]})
+                                          "collective": [10.0, -2.0, -40.0]})
     assert body["valid"] == [True, False, False] and [e["index"] for e in body["errors"]] == [1, 2]
     assert body["lag_mode"][1] is None and body["beta_0"][2] is None and body["lag_frequency"][0] == 1.2
     assert_problem(await client.post(FLAP_LAG, json={**HINGELESS, "structural_coupling": 0.0, "lag_frequency": 1.2,
-                                                     "collective": 50.0}), 422, "collective")
+                                                     "collective": -2.0}), 422, "collective")
+    # beyond ±45°, the control-angle range of every endpoint, the request itself is refused
+    problem = assert_problem(await client.post(FLAP_LAG, json={**HINGELESS, "structural_coupling": 0.0,
+                                                               "lag_frequency": 1.2, "collective": [10.0, 50.0]}),
+                             422, "collective")
+    assert problem["detail"] == "collective: item 1 must be <= 45.0 deg"
 
 
 async def test_flap_lag_flags_attached_flow_and_coning(client):
