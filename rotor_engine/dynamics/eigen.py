@@ -74,12 +74,24 @@ def eigen_solution(s: complex, vector, dofs: tuple[str, ...], omega: float | Non
 
 
 def state_matrix(mass, damping, stiffness) -> np.ndarray:
-    """A = [[0, I], [−M⁻¹K, −M⁻¹C]] of M q″ + C q′ + K q = 0 (n × n each, per rev units)."""
-    mass, damping, stiffness = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (mass, damping, stiffness))
-    n = mass.shape[0]
-    upper = np.hstack([np.zeros((n, n)), np.eye(n)])
-    lower = -np.linalg.solve(mass, np.hstack([stiffness, damping]))
-    return np.vstack([upper, lower])
+    """A = [[0, I], [−M⁻¹K, −M⁻¹C]] of M q″ + C q′ + K q = 0 (``docs/physics/aeroelastic-stability.md`` §1).
+
+    Parameters
+    ----------
+    mass, damping, stiffness : array_like
+        n × n each, or stacks of shape (..., n, n) broadcast together (a sweep in one call); real, or complex
+        (Theodorsen's function) [per rev units].
+
+    Returns
+    -------
+    ndarray, shape (..., 2n, 2n)
+        The state matrix of each system [per rev].
+    """
+    m, c, k = np.broadcast_arrays(*(np.atleast_2d(np.asarray(x)) for x in (mass, damping, stiffness)))
+    n = m.shape[-1]
+    lower = -np.linalg.solve(m, np.concatenate([k, c], axis=-1))
+    upper = np.broadcast_to(np.hstack([np.zeros((n, n)), np.eye(n)]), lower.shape)
+    return np.concatenate([upper, lower], axis=-2)
 
 
 def modes(mass, damping, stiffness, dofs: tuple[str, ...], omega: float | None = None) -> list[EigenSolution]:

@@ -27,8 +27,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import OutsideValidityError, require
-from .eigen import NEUTRAL_BAND, EigenSolution, modes
-from .pitch_flap import characteristic_quartic, hurwitz_flutter_determinant, scan_crossings, stacked_state_matrices
+from .eigen import NEUTRAL_BAND, EigenSolution, modes, state_matrix
+from .pitch_flap import characteristic_quartic, hurwitz_flutter_determinant, scan_crossings
 
 MODEL = "ormiston_hodges_flap_lag_hover"
 CONVENTIONS = (
@@ -454,7 +454,7 @@ def flap_lag_hover(blade: FlapLagBlade, lag_frequency, collective, inflow: str =
 
 def _growth(matrices: FlapLagMatrices) -> np.ndarray:
     """max Re s over the four roots at each point [per rev]."""
-    state = stacked_state_matrices(np.eye(2), matrices.damping, matrices.stiffness)
+    state = state_matrix(np.eye(2), matrices.damping, matrices.stiffness)
     return np.max(np.linalg.eigvals(state).real, axis=-1)
 
 

@@ -18,8 +18,9 @@ the highest ν_θ at which an oscillatory root crosses Re s = 0 (a sweep down fr
 ``brentq``), cross-checked by Routh–Hurwitz on det(Ms² + Cs + K) = a₄s⁴ + … + a₀ (Eq. (P3)).
 
 Limits (notes §5.3): rigid blade, no lag, hover, quasi-steady aerodynamics (no returning wake, no Loewy
-function). The functions :func:`characteristic_quartic`, :func:`hurwitz_flutter_determinant`,
-:func:`stacked_state_matrices` and :func:`scan_crossings` serve the other stability modules as well.
+function). The functions :func:`characteristic_quartic`, :func:`hurwitz_flutter_determinant` and
+:func:`scan_crossings` serve the other stability modules as well (the state matrices, stacked for sweeps, are
+:func:`rotor_engine.dynamics.eigen.state_matrix`).
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ import numpy as np
 import scipy.optimize
 
 from ..errors import OutsideValidityError, require
-from .eigen import NEUTRAL_BAND, EigenSolution, modes
+from .eigen import NEUTRAL_BAND, EigenSolution, modes, state_matrix
 
 MODEL = "pitch_flap_hover"
 MODEL_DESCRIPTION = (
@@ -264,25 +265,6 @@ def hurwitz_flutter_determinant(coefficients) -> np.ndarray:
     return a3 * a2 * a1 - a4 * a1**2 - a3**2 * a0  # Eq. (P3)
 
 
-def stacked_state_matrices(mass, damping, stiffness) -> np.ndarray:
-    """A = [[0, I], [−M⁻¹K, −M⁻¹C]] for stacks of n × n matrices (notes ch. 5–6).
-
-    The state form of ``docs/physics/aeroelastic-stability.md`` §1, as
-    :func:`rotor_engine.dynamics.eigen.state_matrix` but broadcasting over leading axes (sweeps in one call) and
-    accepting complex M, C, K (Theodorsen's function).
-
-    Parameters
-    ----------
-    mass, damping, stiffness : array_like
-        Shape (..., n, n), broadcast together [per rev units].
-    """
-    m, c, k = np.broadcast_arrays(*(np.asarray(x) for x in (mass, damping, stiffness)))
-    n = m.shape[-1]
-    lower = -np.linalg.solve(m, np.concatenate([k, c], axis=-1))
-    upper = np.broadcast_to(np.hstack([np.zeros((n, n)), np.eye(n)]), lower.shape)
-    return np.concatenate([upper, lower], axis=-2)
-
-
 def scan_crossings(function: Callable[[float], float], grid, values, xtol: float = 1e-12):
     """Every sign change of ``function`` between neighbours of ``grid``, refined by ``scipy.optimize.brentq``.
 
@@ -432,7 +414,7 @@ def _flutter_boundary(blade, pitch_rate_aero, grid):
     record or None, whether the top of the grid already flutters, the jumps skipped above ν_θ,F)."""
 
     def growth(nu) -> np.ndarray:  # max Re s over the oscillatory roots; −1 (not fluttering) where all are real
-        s = np.linalg.eigvals(stacked_state_matrices(*pitch_flap_matrices(blade, nu, pitch_rate_aero)))
+        s = np.linalg.eigvals(state_matrix(*pitch_flap_matrices(blade, nu, pitch_rate_aero)))
         oscillatory = np.abs(s.imag) > REAL_ROOT_TOLERANCE * np.maximum(1.0, np.abs(s))
         return np.where(oscillatory.any(axis=-1), np.max(np.where(oscillatory, s.real, -np.inf), axis=-1), -1.0)
 

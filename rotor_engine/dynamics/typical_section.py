@@ -25,8 +25,8 @@ import scipy.special
 
 from ..atmosphere import isa
 from ..errors import OutsideValidityError
-from .eigen import NEUTRAL_BAND, EigenSolution, eigen_solution
-from .pitch_flap import REAL_ROOT_TOLERANCE, scan_crossings, stacked_state_matrices
+from .eigen import NEUTRAL_BAND, EigenSolution, eigen_solution, state_matrix
+from .pitch_flap import REAL_ROOT_TOLERANCE, scan_crossings
 
 MODEL = "typical_section"
 CONVENTIONS = (
@@ -359,7 +359,7 @@ def typical_section_flutter(section: TypicalSection, aerodynamics: str = "theodo
 def _sweep(section, aerodynamics, speeds):
     """Continue each mode's root from V → 0 over ``speeds``; the roots (n, 2) and the sweep record."""
     mass, damping, stiffness = typical_section_matrices(section, 0.0, 1.0, aerodynamics)
-    values, vectors = np.linalg.eig(stacked_state_matrices(mass, damping, stiffness))
+    values, vectors = np.linalg.eig(state_matrix(mass, damping, stiffness))
     start = np.flatnonzero(values.imag > 0)
     start = start[np.argsort(values.imag[start])]
     labels = _labels([eigen_solution(complex(values[i]), vectors[:2, i], DOFS).label for i in start])
@@ -373,7 +373,7 @@ def _sweep(section, aerodynamics, speeds):
             for j, guess in enumerate(previous):
                 roots[n, j], _, iterations[n, j], residual[n, j] = _pk_root(section, aerodynamics, v, guess)
         else:  # one eigenproblem: give each mode a distinct root, the nearest overall (merged roots split apart)
-            values = np.linalg.eigvals(stacked_state_matrices(*typical_section_matrices(section, v, 1.0, aerodynamics)))
+            values = np.linalg.eigvals(state_matrix(*typical_section_matrices(section, v, 1.0, aerodynamics)))
             roots[n] = values[scipy.optimize.linear_sum_assignment(np.abs(previous[:, None] - values[None, :]))[1]]
             iterations[n] = 1
         previous = roots[n]
@@ -395,7 +395,7 @@ def _pk_root(section, aerodynamics, speed, guess):
     matrix is affine in Cₖ (M does not depend on it), so it is built once at Cₖ = 0 and 1.
     """
     unsteady = AERODYNAMICS[aerodynamics].unsteady
-    base, unit = (stacked_state_matrices(*typical_section_matrices(section, speed, ck, aerodynamics))
+    base, unit = (state_matrix(*typical_section_matrices(section, speed, ck, aerodynamics))
                   for ck in (0.0, 1.0))
     latest = [complex(guess), None]
 

@@ -95,3 +95,20 @@ def test_time_march_growth_equals_least_stable_real_part():
     envelope = np.abs(projection @ march.y)
     growth = np.log(envelope[1] / envelope[0]) / (times[1] - times[0])
     assert growth == pytest.approx(leading.real, abs=1e-8)
+
+
+def test_state_matrix_broadcasts_stacks_and_takes_complex_matrices():
+    # a stack of systems (a sweep) equals the systems one at a time; a complex M, C, K (Theodorsen's function) keeps
+    # its imaginary part; both against the first-order form written out per system
+    rng = np.random.default_rng(7)
+    damping = rng.normal(size=(3, 2, 2))
+    stiffness = rng.normal(size=(3, 2, 2)) + 4.0 * np.eye(2)
+    stacked = state_matrix(np.eye(2), damping, stiffness)
+    assert stacked.shape == (3, 4, 4)
+    for i in range(3):
+        expected = np.block([[np.zeros((2, 2)), np.eye(2)], [-stiffness[i], -damping[i]]])
+        np.testing.assert_allclose(stacked[i], expected, rtol=1e-14, atol=1e-15)
+    mass = np.array([[2.0, 0.3], [0.3, 1.0]]) + 0.1j * np.array([[1.0, 0.0], [0.0, -1.0]])
+    inverse = np.linalg.inv(mass)
+    expected = np.block([[np.zeros((2, 2)), np.eye(2)], [-inverse @ stiffness[0], -inverse @ damping[0]]])
+    np.testing.assert_allclose(state_matrix(mass, damping[0], stiffness[0]), expected, rtol=1e-12, atol=1e-14)
