@@ -37,7 +37,14 @@ from rotor_engine import airfoils as _airfoils
 from ..errors import ConvergenceError, OutsideValidityError, RotorEngineError, offending_indices
 from ..inflow.glauert import glauert_inflow
 from ..inflow.linear import LINEAR_INFLOW_MODELS, WAKE_SKEW_REVERSED, linear_inflow_gradients, wake_skew_angle
-from ..numerics.harmonics import FourierBasis, evaluate, fourier_basis, galerkin_operator
+from ..numerics.harmonics import (
+    EXTRA_POINTS,
+    POINTS_PER_HARMONIC,
+    FourierBasis,
+    evaluate,
+    fourier_basis,
+    galerkin_operator,
+)
 from ..rotor import REFERENCE_STATION, Rotor
 from .closed_form import (
     DEFAULT_STALL_ANGLE,
@@ -464,7 +471,7 @@ def _segment_edges(x0: float, mu: np.ndarray, sin_psi: np.ndarray, upper: np.nda
     xb = -mu[:, None] * sin_psi[None, :]
     inside = (xb > x0 + SPLIT_MARGIN) & (xb < 1.0 - SPLIT_MARGIN)  # closer to an end: the reversed strip is negligible
     split = np.where(inside, xb, 0.5 * (x0 + upper[:, None]))
-    lower = np.full_like(xb, x0)
+    lower = np.full(xb.shape, x0)
     if not betz:
         return [lower, split, np.ones_like(xb)]
     b = np.broadcast_to(upper[:, None], xb.shape)
@@ -596,10 +603,10 @@ def _inflow(options: _Options, points: _Points, mean: np.ndarray, flap: np.ndarr
         climb = mu * np.tan(points.angle) - mu * delta_c  # λ_c in the given plane, turned to the HP: λ′ = λ − μδ_c
         induced = mean - climb
     else:
-        climb, induced = np.full_like(mu, np.nan), np.zeros_like(mu)
+        climb, induced = np.full(mu.shape, np.nan), np.zeros(mu.shape)
     tip_path_mean = mean + mu * flap[:, 1]  # λ_TPP = λ_HP + μβ₁c (§2.15)
     if options.inflow_model == "uniform":
-        zero = np.zeros_like(mu)
+        zero = np.zeros(mu.shape)
         return _Inflow(mean, climb, induced, zero, zero, wake_skew_angle(mu, tip_path_mean), ())
     gradients = linear_inflow_gradients(options.inflow_model, mu, tip_path_mean)
     kx, ky = (np.broadcast_to(np.asarray(v, dtype=float), mu.shape) for v in (gradients.kx, gradients.ky))
@@ -708,7 +715,7 @@ def _evaluate(options: _Options, points: _Points, grid: _Grid, tilt: _Tilt, z: n
     residual = np.empty((points.size, n + 1))
     residual[:, :n] = (flap @ basis.second.T + points.flap_frequency[:, None] ** 2 * beta
                        - lock * moment) @ basis.projection.T  # M = (γ/a)Σ x(c/c̄)F_z
-    ct = rotor.solidity * thrust.mean(-1)  # C_T = σ⟨Σ(c/c̄)F_z⟩
+    ct = rotor.solidity * (thrust.sum(-1) / basis.points)  # C_T = σ⟨Σ(c/c̄)F_z⟩
     momentum = None
     if options.momentum:
         climb_tpp = inflow.climb + mu * flap[:, 1]  # λ_c,TPP = λ_c,HP + μβ₁c
@@ -716,7 +723,7 @@ def _evaluate(options: _Options, points: _Points, grid: _Grid, tilt: _Tilt, z: n
     else:
         residual[:, n] = mean - (points.inflow - mu * delta_c)  # λ_HP = λ′ − μδ_c
     betz = options.tip_loss.effective_radius
-    betz_residual = np.zeros_like(mu) if betz is None else grid.upper - betz(ct, rotor.blade_count)
+    betz_residual = np.zeros(mu.shape) if betz is None else grid.upper - betz(ct, rotor.blade_count)
     return _Evaluation(flap, inflow, cells, thrust, moment, tuple(slopes), ct, residual, betz_residual, momentum)
 
 
@@ -823,7 +830,7 @@ def _solve(options: _Options, points: _Points) -> _Solution:
     # steps are capped (the Jacobian leaves out k_x(χ), F and B, or the lift slope changes)
     exact = grid.linear is not None and not options.momentum and options.inflow_model == "uniform" and betz is None
     previous_norm = np.full(points.size, np.inf)
-    step = np.zeros_like(z)
+    step = np.zeros(z.shape)
     flap_block = None
     for iteration in range(1, options.max_iterations + 1):
         evaluation = _evaluate(options, points, grid, tilt, z)
@@ -981,11 +988,30 @@ def reversed_flow_area(advance_ratio, root_cutout=0.0):
     return area[()] if area.ndim == 0 else area
 
 
+@lru_cache(maxsize=8)
+def _retreating_rows(harmonics: int) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """φ_k(270°), φ_k′(270°), sin 270° and cos 270° of the basis with ``harmonics`` harmonics (read-only)."""
+    psi = 1.5 * np.pi
+    basis = fourier_basis(harmonics, POINTS_PER_HARMONIC * harmonics + EXTRA_POINTS)
+    values, slopes = evaluate(basis, np.eye(basis.size), psi)  # coefficient vector e_k gives φ_k(ψ), φ_k′(ψ)
+    values.setflags(write=False)
+    slopes.setflags(write=False)
+    return values, slopes, float(np.sin(psi)), float(np.cos(psi))
+
+
 def _retreating_tip(options: _Options, points: _Points, flap: np.ndarray, inflow: _Inflow) -> np.ndarray:
-    """α(1, 270°) of the solution, NaN for μ ≥ 1 (U_T = 1 − μ ≤ 0)."""
-    one = np.ones((points.size, 1))
-    alpha = _angle_at(options, points, flap, inflow, one, one * 1.5 * np.pi)[:, 0, 0]
-    return np.where(points.mu < 1.0, alpha, np.nan)
+    """α(1, 270°) = θ − U_P/U_T of the solution, as :func:`_angle_at` gives it at that one station (−inf where
+    U_T = 1 − μ ≤ 0.05), NaN for μ ≥ 1 (U_T ≤ 0)."""
+    rotor, mu = options.rotor, points.mu
+    values, slopes, s, c = _retreating_rows(options.basis.harmonics)
+    beta, beta_dot = flap @ values, flap @ slopes
+    pitch = (points.collective + (rotor.twist(1.0) - rotor.twist(REFERENCE_STATION)) + points.theta_1c * c
+             + points.theta_1s * s - points.kp * beta)
+    up = inflow.mean + mu * c * beta + inflow.gradient(s, c)[:, 0] + beta_dot  # U_P at x = 1
+    ut = 1.0 + mu * s
+    valid = ut > STALL_SEARCH_MIN_UT
+    alpha = np.where(valid, pitch - up / np.where(valid, ut, 1.0), -np.inf)
+    return np.where(mu < 1.0, alpha, np.nan)
 
 
 def _block(options: _Options, points: _Points) -> dict:
