@@ -121,7 +121,7 @@ def rows(points: int = 1000, rounds: int = 7) -> list[tuple[str, str]]:
         (f"{label}: engine and minimal numpy agree to (relative)", f"{agreement:.1e}"),
         (f"{label}, sweep with the stall search: per point", f"{sweep_diagnostics * per_point:.1f} us"),
         (f"{label}, single converged point (goal < 1 ms)", f"{single * 1e6:.0f} us"),
-        (f"{label}, single point: minimal numpy (the machine's floor)", f"{single_baseline * 1e6:.0f} us"),
+        (f"{label}, single point: minimal numpy, same model", f"{single_baseline * 1e6:.0f} us"),
         (f"{label}, single point with the stall search", f"{single_diagnostics * 1e6:.0f} us"),
     ]
 
