@@ -37,7 +37,14 @@ from rotor_engine import airfoils as _airfoils
 from ..errors import ConvergenceError, OutsideValidityError, RotorEngineError, offending_indices
 from ..inflow.glauert import glauert_inflow
 from ..inflow.linear import LINEAR_INFLOW_MODELS, WAKE_SKEW_REVERSED, linear_inflow_gradients, wake_skew_angle
-from ..numerics.harmonics import FourierBasis, evaluate, fourier_basis, galerkin_operator
+from ..numerics.harmonics import (
+    EXTRA_POINTS,
+    POINTS_PER_HARMONIC,
+    FourierBasis,
+    evaluate,
+    fourier_basis,
+    galerkin_operator,
+)
 from ..rotor import REFERENCE_STATION, Rotor
 from .closed_form import (
     DEFAULT_STALL_ANGLE,
@@ -346,26 +353,27 @@ def _points(advance_ratio, collective, theta_1c, theta_1s, lock_number, flap_fre
         values = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in given))
     except ValueError:
         raise RotorEngineError("operating variables must broadcast to one shape", parameter="advance_ratio") from None
-    for name, value in zip(names, values, strict=True):
-        if name != "inflow_ratio" or inflow_ratio is not None:
-            if not np.all(np.isfinite(value)):
-                raise OutsideValidityError(f"{name} must be finite", parameter=name)
-    mu, _, _, _, gamma, nu, _, _, alpha = values
-    if np.any(mu < 0.0):
+    shape = values[0].shape
+    rows = np.array(values, dtype=float).reshape(len(names), -1)  # one (9, P) array: one check per condition
+    finite = np.isfinite(rows).all(axis=-1)
+    for name, ok in zip(names, finite.tolist(), strict=True):
+        if not ok and (name != "inflow_ratio" or inflow_ratio is not None):
+            raise OutsideValidityError(f"{name} must be finite", parameter=name)
+    mu, _, _, _, gamma, nu, _, _, alpha = rows
+    if (mu < 0.0).any():
         raise OutsideValidityError("advance ratio must be non-negative", parameter="advance_ratio",
                                    indices=offending_indices(mu < 0.0))
-    if np.any(mu > MAX_ADVANCE_RATIO):
+    if (mu > MAX_ADVANCE_RATIO).any():
         raise OutsideValidityError(f"mu_out_of_range: the numerical model holds up to mu = {MAX_ADVANCE_RATIO}",
                                    parameter="advance_ratio", indices=offending_indices(mu > MAX_ADVANCE_RATIO))
-    if np.any(gamma <= 0.0):
+    if (gamma <= 0.0).any():
         raise OutsideValidityError("Lock number must be positive", parameter="lock_number")
-    if np.any(nu < 1.0):
+    if (nu < 1.0).any():
         raise OutsideValidityError("flap frequency must be at least 1 /rev (e = 0 with a root spring)",
                                    parameter="flap_frequency")
-    if np.any(np.abs(alpha) >= 0.5 * np.pi):
+    if (np.abs(alpha) >= 0.5 * np.pi).any():
         raise OutsideValidityError("shaft angle must lie within ±90°", parameter="shaft_angle")
-    shape = values[0].shape
-    return _Points(*(np.ascontiguousarray(v, dtype=float).ravel() for v in values)), shape
+    return _Points(*rows), shape
 
 
 def _options(rotor, *, inflow_ratio, shaft_angle, induced_power_factor, inflow_model, inflow_plane,
@@ -463,7 +471,7 @@ def _segment_edges(x0: float, mu: np.ndarray, sin_psi: np.ndarray, upper: np.nda
     xb = -mu[:, None] * sin_psi[None, :]
     inside = (xb > x0 + SPLIT_MARGIN) & (xb < 1.0 - SPLIT_MARGIN)  # closer to an end: the reversed strip is negligible
     split = np.where(inside, xb, 0.5 * (x0 + upper[:, None]))
-    lower = np.full_like(xb, x0)
+    lower = np.full(xb.shape, x0)
     if not betz:
         return [lower, split, np.ones_like(xb)]
     b = np.broadcast_to(upper[:, None], xb.shape)
@@ -595,10 +603,10 @@ def _inflow(options: _Options, points: _Points, mean: np.ndarray, flap: np.ndarr
         climb = mu * np.tan(points.angle) - mu * delta_c  # λ_c in the given plane, turned to the HP: λ′ = λ − μδ_c
         induced = mean - climb
     else:
-        climb, induced = np.full_like(mu, np.nan), np.zeros_like(mu)
+        climb, induced = np.full(mu.shape, np.nan), np.zeros(mu.shape)
     tip_path_mean = mean + mu * flap[:, 1]  # λ_TPP = λ_HP + μβ₁c (§2.15)
     if options.inflow_model == "uniform":
-        zero = np.zeros_like(mu)
+        zero = np.zeros(mu.shape)
         return _Inflow(mean, climb, induced, zero, zero, wake_skew_angle(mu, tip_path_mean), ())
     gradients = linear_inflow_gradients(options.inflow_model, mu, tip_path_mean)
     kx, ky = (np.broadcast_to(np.asarray(v, dtype=float), mu.shape) for v in (gradients.kx, gradients.ky))
@@ -707,7 +715,7 @@ def _evaluate(options: _Options, points: _Points, grid: _Grid, tilt: _Tilt, z: n
     residual = np.empty((points.size, n + 1))
     residual[:, :n] = (flap @ basis.second.T + points.flap_frequency[:, None] ** 2 * beta
                        - lock * moment) @ basis.projection.T  # M = (γ/a)Σ x(c/c̄)F_z
-    ct = rotor.solidity * thrust.mean(-1)  # C_T = σ⟨Σ(c/c̄)F_z⟩
+    ct = rotor.solidity * (thrust.sum(-1) / basis.points)  # C_T = σ⟨Σ(c/c̄)F_z⟩
     momentum = None
     if options.momentum:
         climb_tpp = inflow.climb + mu * flap[:, 1]  # λ_c,TPP = λ_c,HP + μβ₁c
@@ -715,7 +723,7 @@ def _evaluate(options: _Options, points: _Points, grid: _Grid, tilt: _Tilt, z: n
     else:
         residual[:, n] = mean - (points.inflow - mu * delta_c)  # λ_HP = λ′ − μδ_c
     betz = options.tip_loss.effective_radius
-    betz_residual = np.zeros_like(mu) if betz is None else grid.upper - betz(ct, rotor.blade_count)
+    betz_residual = np.zeros(mu.shape) if betz is None else grid.upper - betz(ct, rotor.blade_count)
     return _Evaluation(flap, inflow, cells, thrust, moment, tuple(slopes), ct, residual, betz_residual, momentum)
 
 
@@ -822,11 +830,13 @@ def _solve(options: _Options, points: _Points) -> _Solution:
     # steps are capped (the Jacobian leaves out k_x(χ), F and B, or the lift slope changes)
     exact = grid.linear is not None and not options.momentum and options.inflow_model == "uniform" and betz is None
     previous_norm = np.full(points.size, np.inf)
-    step = np.zeros_like(z)
+    step = np.zeros(z.shape)
     flap_block = None
     for iteration in range(1, options.max_iterations + 1):
         evaluation = _evaluate(options, points, grid, tilt, z)
-        norm = np.maximum(np.abs(evaluation.residual).max(-1), np.abs(evaluation.betz_residual))
+        norm = np.abs(evaluation.residual).max(-1)
+        if betz is not None:
+            norm = np.maximum(norm, np.abs(evaluation.betz_residual))
         done = norm <= options.tolerance
         if done.all():
             return _Solution(z, grid, tilt, evaluation, done, iteration - 1, norm)
@@ -834,16 +844,21 @@ def _solve(options: _Options, points: _Points) -> _Solution:
             flap_block = _flap_block(options, points, evaluation.slopes)
         jacobian = _jacobian(options, points, tilt, evaluation, flap_block)
         worse = (norm > previous_norm) & ~done
-        step = np.where(worse[:, None], 0.5 * step, 0.0)  # backtrack: half the last step
         new = ~worse & ~done
-        if new.all():
+        if new.all():  # the common case: a full Newton step everywhere
             step = _newton_step(jacobian, evaluation.residual)
-        elif new.any():
-            step[new] = _newton_step(jacobian[new], evaluation.residual[new])
-        if not exact:
-            step *= _step_scale(step, new, options.basis.size)
-        z = z + np.where(worse[:, None], -step, step)
-        previous_norm = np.where(worse, previous_norm, norm)
+            if not exact:
+                step *= _step_scale(step, new, options.basis.size)
+            z = z + step
+            previous_norm = norm
+        else:
+            step = np.where(worse[:, None], 0.5 * step, 0.0)  # backtrack: half the last step
+            if new.any():
+                step[new] = _newton_step(jacobian[new], evaluation.residual[new])
+            if not exact:
+                step *= _step_scale(step, new, options.basis.size)
+            z = z + np.where(worse[:, None], -step, step)
+            previous_norm = np.where(worse, previous_norm, norm)
         if betz is not None:  # a new B moves the stations: residuals on the old grid no longer compare
             upper = np.where(done, upper, betz(evaluation.ct, options.rotor.blade_count))
             _check_upper(options, upper)
@@ -962,6 +977,9 @@ def reversed_flow_area(advance_ratio, root_cutout=0.0):
     """
     mu = np.asarray(advance_ratio, dtype=float)
     x0 = float(root_cutout)
+    if x0 == 0.0 and (mu <= 1.0).all():
+        area = 0.25 * mu * mu  # the whole circle on the blade (u₀ = 0, u₁ = π/2)
+        return area[()] if area.ndim == 0 else area
     u0 = np.where(mu > x0, np.arcsin(x0 / np.where(mu > x0, mu, 1.0)), 0.5 * np.pi)  # arcsin min(1, x₀/μ)
     u1 = np.where(mu > 1.0, np.arcsin(1.0 / np.where(mu > 1.0, mu, 1.0)), 0.5 * np.pi)  # arcsin min(1, 1/μ)
     u1 = np.maximum(u1, u0)
@@ -970,11 +988,30 @@ def reversed_flow_area(advance_ratio, root_cutout=0.0):
     return area[()] if area.ndim == 0 else area
 
 
+@lru_cache(maxsize=8)
+def _retreating_rows(harmonics: int) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """φ_k(270°), φ_k′(270°), sin 270° and cos 270° of the basis with ``harmonics`` harmonics (read-only)."""
+    psi = 1.5 * np.pi
+    basis = fourier_basis(harmonics, POINTS_PER_HARMONIC * harmonics + EXTRA_POINTS)
+    values, slopes = evaluate(basis, np.eye(basis.size), psi)  # coefficient vector e_k gives φ_k(ψ), φ_k′(ψ)
+    values.setflags(write=False)
+    slopes.setflags(write=False)
+    return values, slopes, float(np.sin(psi)), float(np.cos(psi))
+
+
 def _retreating_tip(options: _Options, points: _Points, flap: np.ndarray, inflow: _Inflow) -> np.ndarray:
-    """α(1, 270°) of the solution, NaN for μ ≥ 1 (U_T = 1 − μ ≤ 0)."""
-    one = np.ones((points.size, 1))
-    alpha = _angle_at(options, points, flap, inflow, one, one * 1.5 * np.pi)[:, 0, 0]
-    return np.where(points.mu < 1.0, alpha, np.nan)
+    """α(1, 270°) = θ − U_P/U_T of the solution, as :func:`_angle_at` gives it at that one station (−inf where
+    U_T = 1 − μ ≤ 0.05), NaN for μ ≥ 1 (U_T ≤ 0)."""
+    rotor, mu = options.rotor, points.mu
+    values, slopes, s, c = _retreating_rows(options.basis.harmonics)
+    beta, beta_dot = flap @ values, flap @ slopes
+    pitch = (points.collective + (rotor.twist(1.0) - rotor.twist(REFERENCE_STATION)) + points.theta_1c * c
+             + points.theta_1s * s - points.kp * beta)
+    up = inflow.mean + mu * c * beta + inflow.gradient(s, c)[:, 0] + beta_dot  # U_P at x = 1
+    ut = 1.0 + mu * s
+    valid = ut > STALL_SEARCH_MIN_UT
+    alpha = np.where(valid, pitch - up / np.where(valid, ut, 1.0), -np.inf)
+    return np.where(mu < 1.0, alpha, np.nan)
 
 
 def _block(options: _Options, points: _Points) -> dict:
@@ -1177,7 +1214,8 @@ def _result(options: _Options, points: _Points, shape: tuple[int, ...], blocks: 
     planes = reference_planes(hub_plane(o["shaft"], o["mean"], o["ch"], o["cy"], o["t1c"], o["t1s"], o["b1c"],
                                         o["b1s"]), o["mu"], o["ct"], o["kp"])
     flags = rotor_flags(np.zeros_like(mu) if options.reversed_flow else mu,  # reversed flow is modelled when on
-                        flat["ct_over_sigma"], (points.collective, b0, b1c, b1s, points.theta_1c, points.theta_1s),
+                        flat["ct_over_sigma"], (np.stack([points.collective, b0, b1c, b1s, points.theta_1c,
+                                                          points.theta_1s]),),
                         flat["shaft"] if options.angle_given else None,
                         flat["max_alpha"] if options.diagnostics else None, options.stall_angle, flat.get("mach"))
     extra = [WAKE_SKEW_REVERSED if w == "wake_skew_above_90" else w for b in blocks for w in b["_warnings"]]
