@@ -23,6 +23,10 @@ from rotor_engine.errors import OutsideValidityError
 GAS_CONSTANT_AIR = 287.05287
 #: Ratio of specific heats of air [-].
 HEAT_CAPACITY_RATIO = 1.4
+#: Sutherland's law of the dynamic viscosity of air as ICAO Doc 7488 states it, μ = βT^{3/2}/(T + S):
+#: β [kg/(m s K^{1/2})] and Sutherland's constant S [K].
+SUTHERLAND_BETA = 1.458e-6
+SUTHERLAND_CONSTANT = 110.4
 #: Altitude range of the ICAO standard atmosphere implemented by ``ambiance`` [m].
 ALTITUDE_RANGE = (-5_004.0, 81_020.0)
 
@@ -50,6 +54,24 @@ class AirState:
     pressure: float | None
     speed_of_sound: float | None
     density_altitude: float | None
+
+    @property
+    def dynamic_viscosity(self) -> float | None:
+        """μ [Pa s] by Sutherland's law at the static temperature (:func:`dynamic_viscosity`); None when only the
+        density was given (no temperature)."""
+        return None if self.temperature is None else dynamic_viscosity(self.temperature)
+
+    @property
+    def kinematic_viscosity(self) -> float | None:
+        """ν = μ/ρ [m^2/s]; None without a temperature."""
+        mu = self.dynamic_viscosity
+        return None if mu is None else mu / self.density
+
+
+def dynamic_viscosity(temperature: float) -> float:
+    """Dynamic viscosity of air μ [Pa s] at a static temperature T [K], Sutherland's law in ICAO Doc 7488's form:
+    μ = βT^{3/2}/(T + S), β = 1.458e-6 kg/(m s K^{1/2}), S = 110.4 K (1.7894e-5 Pa s at 288.15 K)."""
+    return SUTHERLAND_BETA * temperature**1.5 / (temperature + SUTHERLAND_CONSTANT)
 
 
 def _check_altitude(altitude: float, parameter: str) -> None:

@@ -8,12 +8,13 @@ buildability of a design). Units: SI and radians, as everywhere in the engine.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from rotor_engine.airfoils import airfoil_note
+from rotor_engine.airfoils import airfoil_note, mach_dependent, mach_warning
 from rotor_engine.axial import (
     autorotation,
     bemt_autorotation,
@@ -24,7 +25,7 @@ from rotor_engine.axial import (
     optimum_rotor,
 )
 from rotor_engine.axial import bemt as bemt_solver
-from rotor_engine.errors import RotorEngineError
+from rotor_engine.errors import NoSolutionError, OutsideValidityError, RotorEngineError
 from rotor_engine.inflow import ground_effect as ground_effect_models
 from rotor_engine.inflow import induced_velocity, momentum
 from rotor_engine.rotor import Rotor
@@ -52,10 +53,13 @@ class Analysis:
         Validity warnings of the whole analysis.
     flight_state, momentum_valid : numpy.ndarray or None
         Axial flight state (``induced_velocity.FLIGHT_STATES``) and whether momentum theory holds, per point.
-    descending : bool
-        Whether the descent solver answered.
+    descending : numpy.ndarray or bool
+        Per point, whether the descent solver answered it (climb rate < 0, or a mirrored hover point); a bool for
+        the analyses with one solver.
     quantities : dict[str, float]
         Scalars the answer reports beside the result (disk area [m^2], hover induced velocity [m/s], ...).
+    failures : tuple[PointFailure, ...]
+        The points found outside validity while solving (their values in ``result`` are meaningless).
     """
 
     result: Any
@@ -63,8 +67,61 @@ class Analysis:
     warnings: tuple[str, ...] = ()
     flight_state: np.ndarray | None = None
     momentum_valid: np.ndarray | None = None
-    descending: bool = False
+    descending: Any = False
     quantities: dict[str, Any] = field(default_factory=dict)
+    failures: tuple[PointFailure, ...] = ()
+
+
+@dataclass(frozen=True)
+class PointFailure:
+    """A validity rule that fails at some operating points: the engine argument it concerns, the points (a mask
+    over the points given), why (as a single point's error says it) and the error class a single point raises."""
+
+    parameter: str
+    invalid: np.ndarray
+    reason: str
+    error: type[RotorEngineError] = OutsideValidityError
+
+
+def _failures(raw, index: np.ndarray, count: int) -> tuple[PointFailure, ...]:
+    """A solver's ``(parameter, reason, mask, error)`` failures over a subset ``index`` of ``count`` points."""
+    out = []
+    for parameter, reason, mask, error in raw:
+        invalid = np.zeros(count, dtype=bool)
+        invalid[index] = np.broadcast_to(mask, index.shape)
+        out.append(PointFailure(parameter, invalid, reason, error))
+    return tuple(out)
+
+
+def _scatter(count: int, parts, names, fill=np.nan, dtype=float) -> dict[str, np.ndarray]:
+    """Per-point arrays of ``count`` points from each part's ``(index, source)``: ``names`` maps an output name to
+    the attribute name, or to a function of the source; points no part covers hold ``fill``."""
+    out = {}
+    for name, take in names.items():
+        array = np.full(count, fill, dtype=dtype)
+        for index, source in parts:
+            value = take(source) if callable(take) else getattr(source, take)
+            array[index] = np.broadcast_to(np.asarray(value, dtype=dtype), index.shape)
+        out[name] = array
+    return out
+
+
+def _operating(value, climb_rate):
+    """An operating variable and the climb rate as 1-D arrays of the points."""
+    value, climb_rate = np.broadcast_arrays(np.asarray(value, dtype=float), np.asarray(climb_rate, dtype=float))
+    return np.atleast_1d(value).astype(float), np.atleast_1d(climb_rate).astype(float)
+
+
+def mach_notes(airfoil, speed_of_sound, uses_mach: bool = True, what: str = "this analysis") -> list[str]:
+    """The warnings for a Mach-dependent airfoil: read without a speed of sound (``uses_mach``), or by a model that
+    passes no Mach number at all."""
+    if uses_mach:
+        warning = mach_warning(airfoil, speed_of_sound)
+        return [] if warning is None else [warning]
+    if mach_dependent(airfoil):
+        return [f"the airfoil data depend on the Mach number, but {what} passes no Mach number to the airfoil: "
+                "tables are read at their lowest Mach number and Prandtl-Glauert is off"]
+    return []
 
 
 def with_airfoil(notes: dict[str, str], airfoil) -> dict[str, str]:
@@ -100,18 +157,104 @@ def axial_momentum(thrust, radius: float, air_density: float, climb_rate, model:
     )
 
 
-def uniform_inflow(rotor: Rotor, omega: float, air_density: float, **operating):
-    """Uniform-inflow BET in hover and climb (§2.1–2.4): :func:`blade_element.uniform_inflow_bet` with the
-    operating variables (collective [rad], thrust [N] or thrust_coefficient, climb_rate [m/s], tip_loss,
-    induced_power_factor)."""
-    result = blade_element.uniform_inflow_bet(rotor, omega, air_density, **operating)
+#: Why a point is refused by a rule checked before any work (as a single point's error says it).
+BETZ_IN_DESCENT = "Betz's tip loss is modelled in hover and climb only (climb_rate >= 0); use tip_loss none in descent"
+ROOT_LOSS_REVERSED = ("root loss is not modelled in descent or with reversed thrust (the descent solver's points); "
+                      "set root_loss false")
+BEMT_NEGATIVE_IN_CLIMB = (
+    "collective gives no positive thrust with inflow down through the disk (C_T <= 0) in climb: the mirrored rotor "
+    "descends through its own wake, outside BEMT in hover and climb")
+
+
+def uniform_inflow_checks(rotor: Rotor, omega: float, *, climb_rate, collective=None, tip_loss: str = "none"
+                          ) -> list[PointFailure]:
+    """The rules of :func:`uniform_inflow` that need no solve, per point: no negative thrust in climb (the sign of the
+    blade thrust without induced flow), no Betz tip loss in descent."""
+    climb = np.atleast_1d(np.asarray(climb_rate, dtype=float))
+    failures = []
+    if collective is not None:
+        theta, climb = _operating(collective, climb)
+        lam_c = climb / (omega * rotor.radius)
+        blade = blade_element.blade_thrust_without_inflow(rotor, theta, lam_c)
+        failures.append(PointFailure("collective", (blade < 0) & (lam_c > 0), blade_element.NEGATIVE_THRUST_IN_CLIMB))
+        failures.append(PointFailure("collective", (blade <= 0) & (lam_c < 0), descent.NO_THRUST_IN_DESCENT))
+    if tip_loss != "none":
+        failures.append(PointFailure("tip_loss", climb < 0, BETZ_IN_DESCENT))
+    return [f for f in failures if f.invalid.any()]
+
+
+_BET_FIELDS = ("thrust_coefficient", "torque_coefficient", "power_coefficient", "inflow_ratio", "climb_inflow_ratio",
+               "collective", "mean_angle_of_attack", "profile_drag_coefficient", "induced_velocity", "thrust",
+               "torque", "power", "induced_power", "climb_power", "profile_power")
+
+
+def uniform_inflow(rotor: Rotor, omega: float, air_density: float, *, climb_rate=0.0, collective=None, thrust=None,
+                   thrust_coefficient=None, tip_loss: str = "none", induced_power_factor: float = 1.0,
+                   induced_velocity_model: str = induced_velocity.DEFAULT_MODEL, speed_of_sound=None):
+    """Uniform-inflow BET in any axial state (§2.1–2.4, §2.6), classified per point: hover and climb points by
+    :func:`blade_element.uniform_inflow_bet` (zero thrust valid, negative thrust in hover its mirror image), descent
+    points (climb_rate < 0 [m/s]) by :func:`descent.descent_bet` at a collective [rad] or the closed-form
+    :func:`descent.descent_bet_trim` at a thrust [N] or thrust_coefficient; each set in one array call, merged in
+    point order. Points outside validity are computed as far as they can be and listed in ``failures``. The result
+    is a :class:`blade_element.BladeElementResult` over every point (figure of merit NaN in descent, tip-loss factor
+    1 there); ``descending`` marks the descent points."""
+    name, value = next((n, v) for n, v in (("collective", collective), ("thrust", thrust),
+                                            ("thrust_coefficient", thrust_coefficient)) if v is not None)
+    value, climb = _operating(value, climb_rate)
+    count = value.size
+    down = climb < 0
+    up_index, down_index = np.flatnonzero(~down), np.flatnonzero(down)
+    parts, failures, warnings, iterations = [], [], [], 0
+    if up_index.size:
+        found = blade_element.uniform_inflow_bet(rotor, omega, air_density, **{name: value[up_index]},
+                                                 climb_rate=climb[up_index], tip_loss=tip_loss,
+                                                 induced_power_factor=induced_power_factor, on_invalid="flag")
+        parts.append((up_index, found))
+        failures += _failures(found.failures, up_index, count)
+        warnings += found.warnings
+        iterations = max(iterations, found.iterations)
+    states = np.full(count, "normal_working", dtype=object)
+    valid = np.ones(count, dtype=bool)
+    if down_index.size:
+        if name == "collective":
+            found = descent.descent_bet(rotor, omega, air_density, collective=value[down_index],
+                                        climb_rate=climb[down_index], model=induced_velocity_model, on_invalid="flag")
+            failures += _failures(found.failures, down_index, count)
+        else:
+            ct = value[down_index]
+            if name == "thrust":
+                ct = ct / (air_density * rotor.disk_area * (omega * rotor.radius) ** 2)  # T/(ρA(ΩR)²)
+            found = descent.descent_bet_trim(rotor, omega, air_density, thrust_coefficient=ct,
+                                             climb_rate=climb[down_index], model=induced_velocity_model)
+        parts.append((down_index, found))
+        states[down_index] = found.flight_state
+        valid[down_index] = found.momentum_valid
+        warnings += found.warnings
+        iterations = max(iterations, found.iterations)
+        if induced_power_factor != 1.0:
+            warnings.append("the induced-power factor applies in hover and climb only: descent points use the "
+                            "induced-velocity curve's power (κ = 1)")
+    merged = _scatter(count, parts, {n: n for n in _BET_FIELDS})
+    merged |= _scatter(count, parts, {
+        "tip_loss_factor": lambda r: getattr(r, "tip_loss_factor", 1.0),
+        "figure_of_merit": lambda r: getattr(r, "figure_of_merit", np.nan),
+    })
+    sigma = rotor.solidity
+    result = blade_element.BladeElementResult(
+        **merged, ct_over_sigma=merged["thrust_coefficient"] / sigma,
+        mean_lift_coefficient=6.0 * merged["thrust_coefficient"] / sigma, solidity=sigma, iterations=iterations,
+        warnings=tuple(dict.fromkeys(warnings)))
     notes = {
-        "inflow": "uniform, closed by momentum theory (notes Eq. 2.2.23, 2.3.33)",
-        "tip_loss": blade_element.TIP_LOSS_MODELS[operating.get("tip_loss", "none")][1],
+        "inflow": "uniform, closed by momentum theory (notes Eq. 2.2.23, 2.3.33)"
+        + (f"; in descent by the induced-velocity curve, {induced_velocity_note(induced_velocity_model)}"
+           if down_index.size else ""),
+        "tip_loss": blade_element.TIP_LOSS_MODELS[tip_loss][1],
         "lift": "linear, C_l = a alpha (notes Eq. 2.1.4)",
         "profile_drag": "C_d0 polynomial at the mean angle of attack 6 C_T/(sigma a) (notes Eq. 2.2.27)",
     }
-    return Analysis(result, with_airfoil(notes, rotor.airfoil), tuple(result.warnings))
+    warnings = list(result.warnings) + mach_notes(rotor.airfoil, speed_of_sound, False, "uniform-inflow BET")
+    return Analysis(result, with_airfoil(notes, rotor.airfoil), tuple(warnings), states.astype(str), valid,
+                    descending=down, failures=tuple(failures))
 
 
 _CLIMB_NOTES = {
@@ -137,41 +280,254 @@ def vertical_climb(weight, radius: float, air_density: float, kappa: float, *, c
     return Analysis(result, notes)
 
 
+@dataclass(frozen=True)
+class AxialStations(bemt_solver.SpanwiseLoads):
+    """:class:`~rotor_engine.axial.bemt.SpanwiseLoads` of every point of an axial BEMT analysis, shape (N, n), with
+    the dimensional loads and the section flow.
+
+    Attributes
+    ----------
+    negative_inflow, momentum_valid : ndarray of bool
+        λ < 0 (upflow) at the station; whether annulus momentum theory holds there (hover and climb: λ ≥ 0).
+    flight_state : ndarray of str
+        The annulus's local state (hover and climb points: normal_working).
+    radius : ndarray
+        r = xR [m].
+    thrust_per_length, torque_per_length : ndarray
+        dT/dr = ρA(ΩR)² (dC_T/dx)/R [N/m] and dQ/dr = ρA(ΩR)² dC_Q/dx [N m/m = N].
+    velocity : ndarray
+        Section speed U = ΩR√(x² + λ²) [m/s].
+    chord : ndarray
+        c(x) = πRσ(x)/b [m].
+    mach_number : ndarray
+        U/a [-]; NaN without a speed of sound.
+    reynolds_number : ndarray
+        ρUc/μ [-], μ the dynamic viscosity given (Sutherland's law at the air's temperature,
+        :func:`rotor_engine.atmosphere.dynamic_viscosity`); NaN without one.
+    """
+
+    negative_inflow: np.ndarray
+    momentum_valid: np.ndarray
+    flight_state: np.ndarray
+    radius: np.ndarray
+    thrust_per_length: np.ndarray
+    torque_per_length: np.ndarray
+    velocity: np.ndarray
+    chord: np.ndarray
+    mach_number: np.ndarray
+    reynolds_number: np.ndarray
+
+
+@dataclass(frozen=True)
+class AxialBemtResult:
+    """BEMT in axial flight over every point, the climb and descent solvers' answers merged in point order:
+    :class:`~rotor_engine.axial.bemt.BemtResult`'s per-point fields (figure_of_merit, induced_power_factor and
+    ideal_power_coefficient NaN at descent points; at a mirrored hover point those of its mirror image, with |C_T|),
+    ``stations`` an :class:`AxialStations`."""
+
+    collective: np.ndarray
+    climb_inflow_ratio: np.ndarray
+    thrust_coefficient: np.ndarray
+    torque_coefficient: np.ndarray
+    power_coefficient: np.ndarray
+    induced_power_coefficient: np.ndarray
+    climb_power_coefficient: np.ndarray
+    profile_power_coefficient: np.ndarray
+    ideal_power_coefficient: np.ndarray
+    figure_of_merit: np.ndarray
+    induced_power_factor: np.ndarray
+    inflow_ratio: np.ndarray
+    ct_over_sigma: np.ndarray
+    thrust: np.ndarray
+    torque: np.ndarray
+    power: np.ndarray
+    induced_power: np.ndarray
+    climb_power: np.ndarray
+    profile_power: np.ndarray
+    converged: np.ndarray
+    residual: np.ndarray
+    iterations: int
+    stations: AxialStations
+    solidity: float
+    warnings: tuple[str, ...]
+
+
+_BEMT_TOTALS = ("collective", "climb_inflow_ratio", "thrust_coefficient", "torque_coefficient", "power_coefficient",
+                "induced_power_coefficient", "climb_power_coefficient", "profile_power_coefficient", "inflow_ratio",
+                "ct_over_sigma", "thrust", "torque", "power", "induced_power", "climb_power", "profile_power",
+                "residual")
+_LOADS = ("x", "weight", "pitch", "local_solidity", "inflow_ratio", "inflow_angle", "angle_of_attack",
+          "lift_coefficient", "drag_coefficient", "tip_loss_factor", "dct_dx", "dcq_dx")
+_POINTS_SUFFIX = re.compile(r" at operating point\(s\) \[[0-9, ]*\]")
+
+
+def bemt_checks(rotor: Rotor, omega: float, *, climb_rate, collective=None, root_loss: bool = False,
+                stations: int = 50, spacing: str = "uniform") -> list[PointFailure]:
+    """The rules of :func:`bemt` that need no solve, per point: no negative thrust in climb (the sign of the blade
+    thrust without induced flow), no root loss at the points the descent solver answers."""
+    climb = np.atleast_1d(np.asarray(climb_rate, dtype=float))
+    failures, reversed_hover = [], np.zeros(climb.shape, dtype=bool)
+    if collective is not None:
+        theta, climb = _operating(collective, climb)
+        lam_c = climb / (omega * rotor.radius)
+        blade = bemt_descent.blade_thrust_without_inflow(rotor, theta, lam_c, stations, spacing)
+        failures.append(PointFailure("collective", (blade <= 0) & (lam_c > 0), BEMT_NEGATIVE_IN_CLIMB))
+        reversed_hover = (blade <= 0) & (lam_c == 0)
+    if root_loss:
+        failures.append(PointFailure("root_loss", (climb < 0) | reversed_hover, ROOT_LOSS_REVERSED))
+    return [f for f in failures if f.invalid.any()]
+
+
 def bemt(rotor: Rotor, omega: float, air_density: float, *, climb_rate, collective=None, thrust=None,
          thrust_coefficient=None, stations: int, spacing: str, tip_loss: str, root_loss: bool,
-         induced_velocity_model: str, speed_of_sound=None):
-    """BEMT in axial flight (§2.4–2.6): the descent solver when any climb rate [m/s] is negative (each annulus on
-    the induced-velocity curve), else the climb solver at a collective [rad], or trimmed to a thrust [N] or
-    thrust coefficient."""
-    descending = bool(np.any(np.asarray(climb_rate) < 0))
-    options = {"climb_rate": climb_rate, "stations": stations, "spacing": spacing, "tip_loss": tip_loss,
-               "max_iterations": BEMT_ITERATION_CAP}
-    if descending:
-        result = _bemt_in_descent(rotor, omega, air_density, collective, root_loss, induced_velocity_model, options)
-        states = (result.flight_state, result.momentum_valid)
-    elif collective is not None:
-        result = bemt_solver.bemt(rotor, omega, air_density, collective=collective, root_loss=root_loss,
-                                  speed_of_sound=speed_of_sound, **options)
-    else:
-        result = _bemt_trimmed(rotor, omega, air_density, thrust, thrust_coefficient, root_loss,
-                               {**options, "speed_of_sound": speed_of_sound})
-    if not descending:
-        count = np.asarray(result.thrust_coefficient).size
-        states = (np.full(count, "normal_working"), np.ones(count, dtype=bool))
-    notes = with_airfoil(_bemt_notes(result, descending, collective is None, stations, spacing, tip_loss, root_loss,
-                                     induced_velocity_model), rotor.airfoil)
-    return Analysis(result, notes, tuple(result.warnings), *states, descending=descending)
+         induced_velocity_model: str, speed_of_sound=None, dynamic_viscosity=None):
+    """BEMT in axial flight (§2.4–2.6), classified per point, each set solved in one array call and merged in point
+    order (:class:`AxialBemtResult`): hover and climb points by the climb solver at a collective [rad] or trimmed to a
+    thrust [N] or thrust coefficient; descent points (climb rate [m/s] < 0) by the descent solver (each annulus on the
+    induced-velocity curve), at a collective or trimmed; hover points whose blade pushes no air down (blade thrust
+    without induced flow ≤ 0: zero thrust, or the mirror image of a thrusting rotor, flow up through the disk) by the
+    descent solver too, which solves reversed stations in their mirrored frame. Points a solver refuses are listed in
+    ``failures``. ``dynamic_viscosity`` [Pa s] gives the stations' Reynolds number, ``speed_of_sound`` [m/s] their
+    Mach number (and the climb solver's tables)."""
+    name, value = next((n, v) for n, v in (("collective", collective), ("thrust", thrust),
+                                            ("thrust_coefficient", thrust_coefficient)) if v is not None)
+    value, climb = _operating(value, climb_rate)
+    count = value.size
+    tip_speed = omega * rotor.radius
+    lam_c = climb / tip_speed
+    mirrored = np.zeros(count, dtype=bool)
+    if name == "collective":
+        mirrored = (lam_c == 0) & (bemt_descent.blade_thrust_without_inflow(rotor, value, lam_c, stations, spacing)
+                                   <= 0)
+    down = (climb < 0) | mirrored
+    options = {"stations": stations, "spacing": spacing, "tip_loss": tip_loss, "max_iterations": BEMT_ITERATION_CAP}
+    parts, failures, warnings = [], [], []
+    index = np.flatnonzero(~down)
+    if index.size:
+        def climbing(points):
+            chosen = {"climb_rate": climb[points], **options}
+            if name == "collective":
+                return bemt_solver.bemt(rotor, omega, air_density, collective=value[points], root_loss=root_loss,
+                                        speed_of_sound=speed_of_sound, **chosen)
+            return _bemt_trimmed(rotor, omega, air_density, value[points] if name == "thrust" else None,
+                                 value[points] if name != "thrust" else None, root_loss,
+                                 {**chosen, "speed_of_sound": speed_of_sound})
+
+        found, index, dropped = _dropping(climbing, index, count)
+        for failure in dropped:  # a hover point with no positive thrust after all: its mirror image, below
+            moved = failure.invalid & (lam_c == 0) if failure.parameter == "collective" else np.zeros(count, bool)
+            mirrored |= moved
+            if (failure.invalid & ~moved).any():
+                failures.append(PointFailure(failure.parameter, failure.invalid & ~moved, failure.reason,
+                                             failure.error))
+        down = (climb < 0) | mirrored
+        if found is not None:
+            parts.append((index, found, False))
+            warnings += found.warnings
+    index = np.flatnonzero(down)
+    if index.size:
+        if root_loss:
+            raise RotorEngineError(ROOT_LOSS_REVERSED, parameter="root_loss")
+        chosen = {"climb_rate": climb[index], "model": induced_velocity_model, **options}
+        if name == "collective":
+            found = bemt_descent.bemt_descent(rotor, omega, air_density, collective=value[index], **chosen)
+        else:
+            ct = value[index]
+            if name == "thrust":
+                ct = momentum.thrust_coefficient(ct, rotor.radius, omega, air_density)
+            found = bemt_descent.bemt_descent_trim(rotor, omega, air_density, thrust_coefficient=ct,
+                                                   on_invalid="flag", **chosen)
+            failures += [PointFailure("thrust" if name == "thrust" and p == "thrust_coefficient" else p, m, r, e)
+                         for p, r, m, e in [(f.parameter, f.reason, f.invalid, f.error)
+                                            for f in _failures(found.failures, index, count)]]
+        parts.append((index, found, True))
+        warnings += found.warnings
+        warnings += mach_notes(rotor.airfoil, speed_of_sound, False, "the descent solver")
+    if (~down).any():
+        warnings += mach_notes(rotor.airfoil, speed_of_sound)
+    result = _merged_bemt(rotor, omega, air_density, count, parts, mirrored, speed_of_sound, dynamic_viscosity,
+                          tuple(dict.fromkeys(warnings)))
+    states = _scatter(count, [(i, r) for i, r, d in parts if d], {"state": "flight_state"}, "normal_working", object)
+    valid = _scatter(count, [(i, r) for i, r, d in parts if d], {"valid": "momentum_valid"}, True, bool)
+    descending = climb < 0
+    notes = with_airfoil(_bemt_notes(parts, bool(descending.any()), name != "collective", stations, spacing,
+                                     tip_loss, root_loss, induced_velocity_model, bool(mirrored.any())),
+                         rotor.airfoil)
+    return Analysis(result, notes, result.warnings, states["state"].astype(str), valid["valid"],
+                    descending=down, failures=tuple(failures))
 
 
-def _bemt_in_descent(rotor, omega, air_density, collective, root_loss, model, options):
-    if collective is None:
-        raise RotorEngineError(
-            "trimming to a thrust target is available in hover and climb; in descent give the collective",
-            parameter="climb_rate",
-        )
-    if root_loss:
-        raise RotorEngineError("root loss is not modelled in descent", parameter="root_loss")
-    return bemt_descent.bemt_descent(rotor, omega, air_density, collective=collective, model=model, **options)
+def _dropping(solve, index: np.ndarray, count: int):
+    """``solve(index)``, without the points it refuses: a refusal naming its points (OutsideValidityError or
+    NoSolutionError with ``indices``) lists them in the failures and the rest is solved again. Returns the result
+    (None when no point is left), the points it covers and the failures."""
+    failures = []
+    while index.size:
+        try:
+            return solve(index), index, failures
+        except (OutsideValidityError, NoSolutionError) as error:
+            if not error.indices:
+                raise
+            invalid = np.zeros(count, dtype=bool)
+            invalid[index[error.indices]] = True
+            failures.append(PointFailure(error.parameter, invalid, _POINTS_SUFFIX.sub("", error.message), type(error)))
+            index = np.delete(index, error.indices)
+    return None, index, failures
+
+
+def _merged_bemt(rotor, omega, air_density, count, parts, mirrored, speed_of_sound, viscosity, warnings):
+    """The :class:`AxialBemtResult` of every point from the solvers' parts ``(index, result, descent solver)``."""
+    pairs = [(index, result) for index, result, _ in parts]
+    totals = _scatter(count, pairs, {n: n for n in _BEMT_TOTALS})
+    totals |= _scatter(count, pairs, {"converged": "converged"}, False, bool)
+    ideal = _scatter(count, pairs, {n: (lambda r, n=n: getattr(r, n, np.nan)) for n in
+                                    ("ideal_power_coefficient", "figure_of_merit", "induced_power_factor")})
+    if mirrored.any():  # the mirror image's: |C_T|^{3/2}/√2 the ideal power in hover, Eq. (2.2.21)
+        ct = np.abs(totals["thrust_coefficient"][mirrored])
+        lam_h = np.sqrt(0.5 * ct)
+        cp_ideal = ct * lam_h
+        ideal["ideal_power_coefficient"][mirrored] = cp_ideal
+        ideal["figure_of_merit"][mirrored] = cp_ideal / totals["power_coefficient"][mirrored]
+        ideal["induced_power_factor"][mirrored] = np.divide(
+            totals["induced_power_coefficient"][mirrored], cp_ideal, out=np.full(ct.shape, np.nan),
+            where=cp_ideal > 0)
+    n = np.shape(parts[0][1].stations.x)[1] if parts else 0
+    loads = {}
+    for name in _LOADS:
+        array = np.full((count, n), np.nan)
+        for index, result, _ in parts:
+            array[index] = getattr(result.stations, name)
+        loads[name] = array
+    flags = {"stalled": False, "negative_inflow": False, "momentum_valid": True}
+    for name, default in flags.items():
+        array = np.full((count, n), default, dtype=bool)
+        for index, result, _ in parts:
+            array[index] = getattr(result.stations, name, None) if hasattr(result.stations, name) else (
+                result.stations.inflow_ratio < 0 if name == "negative_inflow" else
+                result.stations.inflow_ratio >= 0)
+        loads[name] = array
+    state = np.full((count, n), "normal_working", dtype=object)
+    for index, result, descends in parts:
+        if descends:
+            state[index] = result.stations.flight_state
+    loads["flight_state"] = state.astype(str)
+    tip_speed = omega * rotor.radius
+    dynamic = air_density * rotor.disk_area * tip_speed**2  # ρA(ΩR)²
+    velocity = tip_speed * np.sqrt(loads["x"] ** 2 + loads["inflow_ratio"] ** 2)
+    chord = np.pi * rotor.radius * loads["local_solidity"] / rotor.blade_count
+    loads |= {
+        "radius": loads["x"] * rotor.radius,
+        "thrust_per_length": dynamic * loads["dct_dx"] / rotor.radius,
+        "torque_per_length": dynamic * loads["dcq_dx"],
+        "velocity": velocity,
+        "chord": chord,
+        "mach_number": velocity / speed_of_sound if speed_of_sound else np.full(velocity.shape, np.nan),
+        "reynolds_number": air_density * velocity * chord / viscosity if viscosity else np.full(velocity.shape,
+                                                                                                  np.nan),
+    }
+    iterations = max((int(result.iterations) for _, result, _ in parts), default=0)
+    return AxialBemtResult(**totals, **ideal, iterations=iterations, stations=AxialStations(**loads),
+                           solidity=float(rotor.solidity), warnings=warnings)
 
 
 def _bemt_trimmed(rotor, omega, air_density, thrust, thrust_coefficient, root_loss, options):
@@ -188,13 +544,18 @@ def _bemt_trimmed(rotor, omega, air_density, thrust, thrust_coefficient, root_lo
         raise
 
 
-def _bemt_notes(result, descending, trimmed, stations, spacing, tip_loss, root_loss, model) -> dict[str, str]:
+def _bemt_notes(parts, descending, trimmed, stations, spacing, tip_loss, root_loss, model, mirrored
+                ) -> dict[str, str]:
     inflow = "BEMT annulus balance, blade element = momentum thrust (notes Eq. 2.5.37-2.5.38)"
     if descending:
         inflow += f"; in descent each annulus follows the {model} curve locally (§2.5.3, §2.6)"
-    elif trimmed:
+    if mirrored:
+        inflow += ("; hover points whose blade pushes no air down solved by the descent solver, reversed stations "
+                   "in their mirrored frame (flow up through the disk)")
+    if trimmed:
         inflow += ", trimmed to the thrust target"
-    linear = getattr(result, "solver", "closed_form") == "closed_form"
+    climb = [result for _, result, descends in parts if not descends]
+    linear = bool(climb) and getattr(climb[0], "solver", "closed_form") == "closed_form"
     return {
         "inflow": inflow,
         "tip_loss": bemt_solver.TIP_LOSS_MODELS[tip_loss][1] + (" with root loss" if root_loss else ""),

@@ -65,7 +65,14 @@ import numpy as np
 
 from rotor_engine.axial.bemt import FailureMode, SpanwiseLoads, check_failure_mode
 from rotor_engine.conditions import Conditions, as_conditions
-from rotor_engine.errors import ConvergenceError, OutsideValidityError, RotorEngineError, offending_indices, require
+from rotor_engine.errors import (
+    ConvergenceError,
+    NoSolutionError,
+    OutsideValidityError,
+    RotorEngineError,
+    offending_indices,
+    require,
+)
 from rotor_engine.inflow.induced_velocity import (
     DEFAULT_MODEL,
     FLIGHT_STATES,
@@ -238,6 +245,7 @@ class BemtDescentResult:
     model: str
     tip_loss: str
     warnings: tuple[str, ...]
+    failures: tuple = ()
 
 
 # --------------------------------------------------------------------------------------------------
@@ -477,8 +485,9 @@ def _solve(ctx: _Context, collective, lam_c):
     root = illinois(lambda t: st.evaluate(t)[::-1], a, b, fa, fb, xtol=ctx.tolerance,
                     max_iterations=ctx.max_iterations, active=~unbracketed, safeguard=3, least_step=True,
                     answer="closest", y_bracket=(lam_a, lam_b))
-    return _distribution(st, root.y, root.x, root.residual, root.converged, positive,
-                         root.iterations + expansions, unbracketed)
+    raw = _distribution(st, root.y, root.x, root.residual, root.converged, positive,
+                        root.iterations + expansions, unbracketed)
+    return {**raw, "collective": collective}
 
 
 def _distribution(st: _Stations, lam, t, residual, converged, positive, iterations, unbracketed):
@@ -578,18 +587,18 @@ def _station_warnings(ctx: _Context, raw) -> list[str]:
 # --------------------------------------------------------------------------------------------------
 
 
-def _operating_points(collective, climb_rate, tip_speed):
+def _operating_points(collective, climb_rate, tip_speed, name: str = "collective"):
     collective = np.asarray(collective, dtype=float)
     climb_rate = np.asarray(climb_rate, dtype=float)
     try:
         collective, climb_rate = np.broadcast_arrays(collective, climb_rate)
     except ValueError:
-        raise RotorEngineError("collective and climb_rate do not broadcast together", parameter="collective") from None
+        raise RotorEngineError(f"{name} and climb_rate do not broadcast together", parameter=name) from None
     if collective.ndim > 1:
-        raise RotorEngineError("collective and climb_rate must broadcast to a 1-D set of operating points",
-                               parameter="collective")
+        raise RotorEngineError(f"{name} and climb_rate must broadcast to a 1-D set of operating points",
+                               parameter=name)
     collective, climb_rate = np.atleast_1d(collective).astype(float), np.atleast_1d(climb_rate).astype(float)
-    require(np.isfinite(collective), OutsideValidityError, "collective must be finite", parameter="collective")
+    require(np.isfinite(collective), OutsideValidityError, f"{name} must be finite", parameter=name)
     require(np.isfinite(climb_rate), OutsideValidityError, "climb rate must be finite", parameter="climb_rate")
     return collective, climb_rate, climb_rate / tip_speed
 
@@ -669,7 +678,15 @@ def bemt_descent(
     tip_speed = conditions.tip_speed(rotor.radius)
     ctx = _context(rotor, model, stations, spacing, tip_loss, tolerance, max_iterations)
     collective, climb_rate, lam_c = _operating_points(collective, climb_rate, tip_speed)
-    raw = _solve(ctx, collective, lam_c)
+    return _result(ctx, climb_rate, _solve(ctx, collective, lam_c), conditions.air_density, tip_speed, on_failure)
+
+
+def _result(ctx: _Context, climb_rate, raw, air_density: float, tip_speed: float, on_failure: FailureMode,
+            failures: tuple = ()) -> BemtDescentResult:
+    """Convergence check, disk state, warnings and the public result of a solve (internal)."""
+    rotor = ctx.rotor
+    collective = raw["collective"]
+    lam_c = raw["lam_c"]
     converged = raw["converged"]
     if on_failure == "raise" and not converged.all():
         bad = offending_indices(~converged)
@@ -698,7 +715,7 @@ def bemt_descent(
         profile_power_coefficient=raw["cp0"],
         inflow_ratio=raw["mean_inflow"],
         ct_over_sigma=ct / ctx.solidity,
-        **dimensional_totals(ct, cq, raw["cpi"], raw["cp0"], raw["cpc"], conditions.air_density, rotor.radius,
+        **dimensional_totals(ct, cq, raw["cpi"], raw["cp0"], raw["cpc"], air_density, rotor.radius,
                              tip_speed),
         hover_induced_velocity=lam_h * tip_speed,  # Eq. (1.1.8)
         climb_ratio=curve.climb_ratio,
@@ -714,4 +731,109 @@ def bemt_descent(
         model=ctx.record.name,
         tip_loss=ctx.tip_loss,
         warnings=tuple(warnings),
+        failures=failures,
     )
+
+
+#: Largest collective the descent trim searches [rad] (30°, as the climb trim), and its first probe's step [rad].
+TRIM_MAX_COLLECTIVE = float(np.radians(30.0))
+TRIM_PROBE = float(np.radians(2.0))
+
+
+def trim_out_of_reach(max_collective: float) -> str:
+    """Why a descent thrust target has no collective within ±max_collective [rad]."""
+    return (f"target thrust coefficient out of reach in descent: no collective within ±{np.degrees(max_collective):g}° "
+            "gives it")
+
+
+def bemt_descent_trim(
+    rotor: Rotor,
+    conditions: Conditions | float,
+    air_density: float | None = None,
+    *,
+    thrust_coefficient,
+    climb_rate,
+    model: InducedVelocityModelName = DEFAULT_MODEL,
+    stations: int = 50,
+    spacing: StationSpacing = "uniform",
+    tip_loss: AnnulusTipLoss = "prandtl",
+    tolerance: float = 1e-10,
+    max_iterations: int = 100,
+    max_collective: float = TRIM_MAX_COLLECTIVE,
+    collective_tolerance: float = 1e-12,
+    max_trim_iterations: int = 60,
+    on_invalid: str = "raise",
+) -> BemtDescentResult:
+    """:func:`bemt_descent` trimmed to a thrust coefficient: the collective giving each target C_T > 0 [-] at its
+    climb rate V_c [m/s] (signed), for all targets at once.
+
+    C_T(θ_0.75) − C_T,target is solved by a bracketed Illinois iteration on the collective, as
+    :func:`rotor_engine.axial.bemt.bemt_trim` does in climb. It starts from the uniform-inflow inverse
+    θ_0.75 = 6C_T/(σa) + (3/2)λ, λ = λ_c + λ_h v(x)/v_h from the model's curve at x = λ_c/λ_h, λ_h = √(C_T/2)
+    (§2.2, §2.5.3), and a probe 2° toward the root; when that does not bracket, the bracket extends to
+    ±max_collective, and a target still outside is out of reach: :class:`NoSolutionError` (parameter
+    "thrust_coefficient"), or with ``on_invalid="flag"`` listed in ``failures`` (its values then meaningless).
+    The other parameters are :func:`bemt_descent`'s; the result is its result at the trimmed collective.
+    """
+    conditions = as_conditions(conditions, air_density)
+    tip_speed = conditions.tip_speed(rotor.radius)
+    ctx = _context(rotor, model, stations, spacing, tip_loss, tolerance, max_iterations)
+    if not (np.isfinite(max_collective) and 0.0 < max_collective < 0.5 * np.pi):
+        raise OutsideValidityError("max_collective must lie in (0, π/2) rad", parameter="max_collective")
+    target, climb_rate, lam_c = _operating_points(thrust_coefficient, climb_rate, tip_speed, "thrust_coefficient")
+    require(target > 0.0, NoSolutionError, "target thrust coefficient must be positive (C_T > 0)",
+            parameter="thrust_coefficient")
+    if on_invalid not in ("raise", "flag"):
+        raise RotorEngineError(f"on_invalid must be 'raise' or 'flag', not {on_invalid!r}", parameter="on_invalid")
+    last = {}
+
+    def excess(theta):
+        raw = _solve(ctx, theta, lam_c)
+        last.update(theta=theta, raw=raw)
+        return raw["ct"] - target
+
+    top = np.full_like(target, max_collective)
+    lam_h = np.sqrt(0.5 * target)  # Eq. (1.1.9)
+    lam = lam_c + lam_h * induced_velocity_ratio(lam_c / lam_h, ctx.record.name).induced_velocity_ratio
+    guess = np.clip(6.0 * target / (ctx.solidity * rotor.airfoil.lift_curve_slope) + 1.5 * lam, -top, top)
+    f_guess = excess(guess)
+    up = f_guess < 0.0  # C_T rises with the collective
+    probe = np.clip(guess + np.where(up, TRIM_PROBE, -TRIM_PROBE), -top, top)
+    f_probe = excess(probe)
+    a, fa, b, fb = probe, f_probe, guess, f_guess
+    open_ = (f_probe < 0.0) == up
+    reachable = np.ones(target.shape, dtype=bool)
+    failures = ()
+    if open_.any():
+        limit = np.where(up, top, -top)
+        f_limit = excess(limit)
+        reachable = ~open_ | np.where(up, f_limit >= 0.0, f_limit <= 0.0)
+        if not reachable.all():
+            reason = trim_out_of_reach(max_collective)
+            if on_invalid == "raise":
+                require(reachable, NoSolutionError, reason, parameter="thrust_coefficient")
+            failures = (("thrust_coefficient", reason, ~reachable, NoSolutionError),)
+        a, fa = np.where(open_, limit, a), np.where(open_, f_limit, fa)
+        b, fb = np.where(open_, probe, b), np.where(open_, f_probe, fb)
+    trim = illinois(excess, a, b, fa, fb, xtol=collective_tolerance, steptol=collective_tolerance,
+                    max_iterations=int(max_trim_iterations), active=reachable)
+    if not trim.converged[reachable].all():
+        bad = offending_indices(reachable & ~trim.converged)
+        raise ConvergenceError(f"collective trim in descent did not converge at operating point(s) {bad}",
+                               iterations=int(max_trim_iterations), residual=float(np.max(trim.residual)),
+                               parameter="thrust_coefficient", indices=bad)
+    theta = trim.x
+    raw = last["raw"] if np.array_equal(last["theta"], theta) else _solve(ctx, theta, lam_c)
+    return _result(ctx, climb_rate, raw, conditions.air_density, tip_speed, "raise", failures)
+
+
+def blade_thrust_without_inflow(rotor: Rotor, collective, climb_inflow_ratio, stations: int = 50,
+                                spacing: StationSpacing = "uniform") -> np.ndarray:
+    """Per point, the blade-element C_T with no induced flow, ∫(σ/2)C_l(θ − λ_c/x)x² dx on the station grid [-]:
+    cheap (one section evaluation per station, no iteration). Its sign says whether the rotor pushes air down
+    (positive), not at all (zero) or up (negative: in hover the mirror image of a thrusting rotor)."""
+    ctx = _context(rotor, DEFAULT_MODEL, stations, spacing, "none", 1e-10, 1)
+    collective, lam_c = np.broadcast_arrays(np.atleast_1d(np.asarray(collective, dtype=float)),
+                                            np.atleast_1d(np.asarray(climb_inflow_ratio, dtype=float)))
+    st = _Stations(ctx, np.ascontiguousarray(collective), np.ascontiguousarray(lam_c))
+    return st.blade(st.lc) @ ctx.weight

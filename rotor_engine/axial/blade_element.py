@@ -6,12 +6,15 @@ polynomial evaluated at the mean angle of attack ᾱ = 6C_T/(σa). Linear twist 
 quadratures, exact for linear twist and taper), root cut-out x0, and Betz's effective radius B for tip
 loss, Eq. (2.4).
 
-Validity: normal working state (C_T > 0 with λ > λ_c), attached flow (ᾱ below stall), hover or climb.
+Validity: normal working state (C_T > 0 with λ > λ_c), attached flow (ᾱ below stall), hover or climb. A collective
+giving zero thrust is valid (profile power only); in hover a negative one is the mirror image of the positive one
+(flow up through the disk, λ < 0).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -30,6 +33,16 @@ MAX_COLLECTIVE = float(np.radians(45.0))
 #: Relative tolerance on C_T when the tip-loss factor depends on C_T [-].
 TIP_LOSS_TOLERANCE = 1e-12
 TIP_LOSS_MAX_ITERATIONS = 100
+#: What a point outside validity does: raise, or come back computed and listed in ``failures``.
+InvalidMode = Literal["raise", "flag"]
+#: The validity rules' reasons (as a single point's error says them).
+NEGATIVE_THRUST_IN_CLIMB = (
+    "collective gives negative thrust in climb (C_T < 0 even without induced flow): the mirrored rotor descends "
+    "through its own wake, outside uniform-inflow BET in hover and climb (use the descent models)")
+COLLECTIVE_BEYOND_LIMIT = (
+    f"the thrust needs a collective beyond {np.degrees(MAX_COLLECTIVE):.0f} deg: outside small-angle blade element "
+    "theory (and far past stall)")
+BETZ_INSIDE_CUTOUT = "Betz effective radius falls inside the root cut-out: C_T too high for this blade count"
 
 
 @dataclass(frozen=True)
@@ -64,16 +77,30 @@ class BladeElementResult:
     solidity: float
     iterations: int
     warnings: tuple[str, ...]
+    failures: tuple = ()
 
 
-def _thrust_coefficient(rotor, collective, lam_c, k: BladeMoments):
-    """C_T and λ from collective: (a/2)∫σ(θx² − λx)dx = 2λ(λ − λ_c), Eq. (2.2.23) with twist, x0, B."""
+def _thrust_coefficient(rotor, collective, lam_c, k: BladeMoments, sign=1.0):
+    """C_T and λ from collective: (a/2)∫σ(θx² − λx)dx = 2λ(λ − λ_c), Eq. (2.2.23) with twist, x0, B.
+
+    ``sign`` −1 (hover points whose blade pushes air upward) gives the mirror image: the blade-element thrust's
+    sign is flipped, so the root is the positive one of the mirrored rotor; the caller flips C_T and λ back."""
     a = rotor.airfoil.lift_curve_slope
-    k1 = 0.5 * a * ((collective - zero_lift_angle(rotor.airfoil)) * k.s2 + k.t2)  # C_l = a(α − α0)
+    k1 = sign * (0.5 * a * ((collective - zero_lift_angle(rotor.airfoil)) * k.s2 + k.t2))  # C_l = a(α − α0)
     k2 = 0.5 * a * k.s1
     p = k2 - 2.0 * lam_c
     lam = (-p + sqrt(p * p + 8.0 * positive_part(k1))) / 4.0  # root of 2λ² + (k2 − 2λ_c)λ − k1 = 0
     return k1 - k2 * lam, lam
+
+
+def blade_thrust_without_inflow(rotor: Rotor, collective, lam_c):
+    """The whole blade's thrust coefficient with no induced flow, (a/2)((θ − α₀)S2 + T2 − λ_c S1) [-]: its sign is
+    the sign of the solved C_T (positive: the normal working state; zero: no thrust; negative: the blade pushes
+    air up, the mirror image of a thrusting rotor in hover). Cheap: no iteration."""
+    k = rotor.moments
+    a = rotor.airfoil.lift_curve_slope
+    return 0.5 * a * ((np.asarray(collective, dtype=float) - zero_lift_angle(rotor.airfoil)) * k.s2 + k.t2
+                      - np.asarray(lam_c, dtype=float) * k.s1)
 
 
 def _collective_from_ct(rotor, ct, lam, k: BladeMoments):
@@ -82,8 +109,10 @@ def _collective_from_ct(rotor, ct, lam, k: BladeMoments):
     return shifted + zero_lift_angle(rotor.airfoil)
 
 
-def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: BladeMoments):
+def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: BladeMoments, sign=1.0):
     """C_T, λ, B and the iteration count; with tip loss, C_T = C_T(B(C_T)) is solved to TIP_LOSS_TOLERANCE.
+    ``sign`` −1 at hover points of negative blade thrust solves their mirror image (flow up through the disk, B
+    from |C_T|) and flips C_T and λ back.
 
     The root of F(c) = C_T(B(c)) − c, from F(0) = C_T(B = 1) > 0: steps towards the root (fixed-point steps
     c ← C_T(B(c)), or secant extrapolations while |F| falls) until F changes sign, then Illinois regula falsi
@@ -96,15 +125,15 @@ def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: Bla
     point of a sweep may take more steps than the same point alone: the two agree to TIP_LOSS_TOLERANCE, not to
     the last bit (without tip loss they agree bit for bit).
     """
-    ct, lam = _thrust_coefficient(rotor, collective, lam_c, whole_blade)
+    ct, lam = _thrust_coefficient(rotor, collective, lam_c, whole_blade, sign)
     if tip_model is TIP_LOSS_MODELS["none"][0]:
-        return ct, lam, ones_like(ct), 0
+        return sign * ct, sign * lam, ones_like(ct), 0
 
     last = {}
 
     def residual(c):
         tip = tip_model(c, rotor.blade_count)
-        ct_tip, lam_tip = _thrust_coefficient(rotor, collective, lam_c, blade_moments(rotor, tip))
+        ct_tip, lam_tip = _thrust_coefficient(rotor, collective, lam_c, blade_moments(rotor, tip), sign)
         last.update(tip=tip, lam=lam_tip)
         return ct_tip - c
 
@@ -121,7 +150,8 @@ def _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade: Bla
     if evaluations > TIP_LOSS_MAX_ITERATIONS:
         raise ConvergenceError("tip-loss iteration did not converge", iterations=TIP_LOSS_MAX_ITERATIONS,
                                residual=float(np.max(root.residual, initial=0.0)))
-    return root.x + root.f_x, last["lam"], last["tip"], evaluations  # the thrust of the blade with tip loss B(b)
+    # the thrust of the blade with tip loss B(b), in the rotor's own frame
+    return sign * (root.x + root.f_x), sign * last["lam"], last["tip"], evaluations
 
 
 def uniform_inflow_bet(
@@ -135,6 +165,7 @@ def uniform_inflow_bet(
     climb_rate=0.0,
     tip_loss: EffectiveRadiusTipLoss = "none",
     induced_power_factor: float = 1.0,
+    on_invalid: InvalidMode = "raise",
 ) -> BladeElementResult:
     """Uniform-inflow blade element theory in hover and climb, Eqs. (2.1.14), (2.2.17)–(2.2.26), §2.3–2.4.
 
@@ -158,6 +189,13 @@ def uniform_inflow_bet(
         Tip-loss model, see :data:`rotor_engine.inflow.tip_loss.EFFECTIVE_RADIUS_MODELS`.
     induced_power_factor : float
         κ ≥ 1 on the induced power (FM keeps the ideal numerator, §2.2).
+    on_invalid : {"raise", "flag"}
+        A point outside validity raises :class:`OutsideValidityError` (default) or, with "flag", is computed
+        anyway (its values meaningless) and listed in the result's ``failures``.
+
+    A collective giving exactly zero thrust is valid (λ = λ_c, profile power only). In hover a collective whose
+    blade pushes air upward (C_T < 0) is solved as the mirror image of the positive one: flow up through the
+    disk, λ < 0, the same power; in climb it is outside this theory (the mirrored rotor descends).
     """
     conditions = as_conditions(conditions, air_density)
     air_density = conditions.air_density
@@ -175,12 +213,14 @@ def uniform_inflow_bet(
     tip_model = TIP_LOSS_MODELS[tip_loss][0]
     whole_blade = rotor.moments
     iterations = 0
+    failures: list = []
+    check = validity_checker(on_invalid, failures)
     if collective is not None:
         collective, lam_c = broadcast(collective, climb_rate / tip_speed)
-        ct, lam, tip, iterations = _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade)
-        require(ct > 0, OutsideValidityError,
-                "collective gives no positive thrust with inflow through the disk (C_T <= 0): outside the "
-                "normal working state of uniform-inflow BET", parameter="collective")
+        blade = blade_thrust_without_inflow(rotor, collective, lam_c)
+        check((blade >= 0) | (lam_c == 0), "collective", NEGATIVE_THRUST_IN_CLIMB)
+        sign = np.where(blade < 0, -1.0, 1.0) if np.any(blade < 0) else 1.0
+        ct, lam, tip, iterations = _solve_from_collective(rotor, collective, lam_c, tip_model, whole_blade, sign)
     else:
         given = np.asarray(thrust if thrust is not None else thrust_coefficient, dtype=float)
         ct = given / (air_density * rotor.disk_area * tip_speed**2) if thrust is not None else given  # T/(ρA(ΩR)²)
@@ -191,11 +231,24 @@ def uniform_inflow_bet(
         tip = tip_model(ct, rotor.blade_count)
         thrusting = whole_blade if tip_loss == "none" else blade_moments(rotor, tip)
         collective = _collective_from_ct(rotor, ct, lam, thrusting)
-        require(np.abs(collective) <= MAX_COLLECTIVE, OutsideValidityError,
-                f"the thrust needs a collective beyond {np.degrees(MAX_COLLECTIVE):.0f} deg: outside small-angle "
-                "blade element theory (and far past stall)", parameter=name)
+        check(np.abs(collective) <= MAX_COLLECTIVE, name, COLLECTIVE_BEYOND_LIMIT)
+    check(tip > rotor.root_cutout, "tip_loss", BETZ_INSIDE_CUTOUT)
     return _performance(rotor, ct, lam, lam_c, collective, tip, air_density, tip_speed, induced_power_factor,
-                        iterations, whole_blade)
+                        iterations, whole_blade, tuple(failures))
+
+
+def validity_checker(on_invalid: InvalidMode, failures: list):
+    """A validity check that raises (``on_invalid="raise"``) or records ``(parameter, reason, invalid mask)``."""
+    if on_invalid not in ("raise", "flag"):
+        raise RotorEngineError(f"on_invalid must be 'raise' or 'flag', not {on_invalid!r}", parameter="on_invalid")
+
+    def check(holds, parameter: str, reason: str, error=OutsideValidityError) -> None:
+        if on_invalid == "raise":
+            require(holds, error, reason, parameter=parameter)
+        elif not np.all(holds):
+            failures.append((parameter, reason, ~np.asarray(holds, dtype=bool), error))
+
+    return check
 
 
 def mean_stall_warnings(rotor: Rotor, mean_alpha) -> list[str]:
@@ -206,13 +259,11 @@ def mean_stall_warnings(rotor: Rotor, mean_alpha) -> list[str]:
     return []
 
 
-def _performance(rotor, ct, lam, lam_c, collective, tip, air_density, tip_speed, kappa, iterations, whole_blade):
+def _performance(rotor, ct, lam, lam_c, collective, tip, air_density, tip_speed, kappa, iterations, whole_blade,
+                 failures=()):
     """Torque, power, FM and dimensional results from the solved C_T and λ, Eqs. (2.2.17)–(2.2.26)."""
     a = rotor.airfoil.lift_curve_slope
     sigma = rotor.solidity
-    require(tip > rotor.root_cutout, OutsideValidityError,
-            "Betz effective radius falls inside the root cut-out: C_T too high for this blade count",
-            parameter="tip_loss")
     # ᾱ giving the same C_T with uniform lift, §2.2 (measured from zero lift, so plus α0)
     mean_alpha = 6.0 * ct / (sigma * a) + zero_lift_angle(rotor.airfoil)
     cd0 = section_drag_coefficient(rotor.airfoil, mean_alpha, None, 0.75)  # Eq. (2.2.27), the 0.75R section
@@ -240,4 +291,5 @@ def _performance(rotor, ct, lam, lam_c, collective, tip, air_density, tip_speed,
         solidity=sigma,
         iterations=iterations,
         warnings=tuple(warnings),
+        failures=failures,
     )

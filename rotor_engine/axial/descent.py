@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotor_engine.airfoils.models import require_symmetric_linear_lift
-from rotor_engine.axial.blade_element import mean_stall_warnings
+from rotor_engine.axial.blade_element import mean_stall_warnings, validity_checker
 from rotor_engine.conditions import Conditions, as_conditions
 from rotor_engine.errors import ConvergenceError, NoSolutionError, OutsideValidityError, RotorEngineError, require
 from rotor_engine.inflow.induced_velocity import (
@@ -86,11 +86,22 @@ class DescentBladeElementResult:
     model: str
     iterations: int
     warnings: tuple[str, ...]
+    failures: tuple = ()
+
+
+#: The validity rules' reasons of :func:`descent_bet` (as a single point's error says them).
+NO_THRUST_IN_DESCENT = "collective gives no positive thrust at this climb rate (C_T <= 0 even without induced flow)"
+
+
+def jump_reason(model_name: str) -> str:
+    """Why a descent equilibrium in the jump of a model's curve does not exist."""
+    return (f"no equilibrium: the thrust balance falls in a jump of the {model_name} curve (the quartic fit gives "
+            "v/v_h = 1.176 at x = -2, momentum 1); 'young' or 'johnson_cubic' join the windmill-brake branch")
 
 
 def descent_bet(
     rotor: Rotor, conditions: Conditions | float, air_density: float | None = None, *, collective, climb_rate,
-    model: InducedVelocityModelName = DEFAULT_MODEL,
+    model: InducedVelocityModelName = DEFAULT_MODEL, on_invalid: str = "raise",
 ) -> DescentBladeElementResult:
     """Uniform-inflow BET in any axial state for a given collective and climb rate, §2.1–2.2, §2.6.
 
@@ -118,6 +129,9 @@ def descent_bet(
         V_c [m/s], signed (< 0 descent); broadcasts against ``collective``.
     model : str
         Key of :data:`INDUCED_VELOCITY_MODELS`.
+    on_invalid : {"raise", "flag"}
+        A point outside validity raises (default) or, with "flag", is listed in the result's ``failures`` as
+        ``(parameter, reason, invalid mask, error class)`` (its values are then meaningless).
 
     Returns
     -------
@@ -142,9 +156,12 @@ def descent_bet(
     k1 = 0.5 * a * (collective * k.s2 + k.t2)
     k2 = 0.5 * a * k.s1
     f0 = k1 - k2 * lam_c  # F(μ → 0): the thrust with no induced flow
-    require(f0 > 0, OutsideValidityError,
-            "collective gives no positive thrust at this climb rate (C_T <= 0 even without induced flow)",
-            parameter="collective")
+    failures = []
+    check = validity_checker(on_invalid, failures)
+    check(f0 > 0, "collective", NO_THRUST_IN_DESCENT)
+    if failures:  # solve the valid points' equations; the invalid ones get a harmless stand-in
+        f0 = np.where(f0 > 0, f0, 1.0)
+        k1 = k1 + (f0 - (k1 - k2 * lam_c))
 
     def inflow(mu):
         return lam_c + mu * record.ratio(lam_c / mu)  # λ = λ_c + λ_h v/v_h
@@ -165,10 +182,7 @@ def descent_bet(
     mu = np.where(at_lower, lower, upper)  # the bracket end closer to balance
     balanced = np.minimum(np.abs(residual_lower), np.abs(residual_upper)) <= BALANCE_TOLERANCE * f0
     across_claim = record.continuous_between(lam_c / np.where(lower > 0, lower, upper), lam_c / upper)
-    require(balanced | across_claim, NoSolutionError,
-            f"no equilibrium: the thrust balance falls in a jump of the {record.name} curve (the quartic "
-            "fit gives v/v_h = 1.176 at x = -2, momentum 1); 'young' or 'johnson_cubic' join the "
-            "windmill-brake branch", parameter="climb_rate")
+    check(balanced | across_claim, "climb_rate", jump_reason(record.name), NoSolutionError)
     lam = inflow(mu)
     ct = k1 - k2 * lam  # Eq. (2.6.56) signed, with twist and cut-out
     curve = induced_velocity_ratio(lam_c / mu, record.name)
@@ -206,6 +220,50 @@ def descent_bet(
         model=record.name,
         iterations=root.iterations,
         warnings=tuple(warnings),
+        failures=tuple(failures),
+    )
+
+
+def descent_bet_trim(
+    rotor: Rotor, conditions: Conditions | float, air_density: float | None = None, *, thrust_coefficient,
+    climb_rate, model: InducedVelocityModelName = DEFAULT_MODEL,
+) -> DescentBladeElementResult:
+    """Uniform-inflow BET in any axial state trimmed to a thrust coefficient C_T > 0 [-] at a climb rate V_c [m/s]
+    (signed), §2.2, §2.6: a closed form. λ_h = √(C_T/2) (Eq. 1.1.9), x = λ_c/λ_h, λ = λ_c + λ_h v(x)/v_h from the
+    model's curve, and the collective from the blade elements, θ_0.75 = (2C_T/a + λS1 − T2)/S2 (Eq. 2.6.56
+    inverted); C_Q as :func:`descent_bet`. Unlike the collective form, every target has exactly one answer (the
+    curve is a function of x), also in the jump of Johnson's quartic at x = −2, where the curve's own value is
+    used. No tip loss (B = 1)."""
+    record = get_induced_velocity_model(model)
+    _, tip_speed, dynamic = _check_operation(rotor, conditions, air_density)
+    ct, climb_rate = np.broadcast_arrays(np.asarray(thrust_coefficient, dtype=float),
+                                         np.asarray(climb_rate, dtype=float))
+    require(np.isfinite(ct) & np.isfinite(climb_rate), OutsideValidityError,
+            "thrust coefficient and climb rate must be finite", parameter="thrust_coefficient")
+    require(ct > 0, OutsideValidityError, "thrust must be positive", parameter="thrust_coefficient")
+    a = rotor.airfoil.lift_curve_slope
+    k = rotor.moments
+    lam_c = climb_rate / tip_speed
+    mu = np.sqrt(0.5 * ct)  # λ_h, Eq. (1.1.9)
+    curve = induced_velocity_ratio(lam_c / mu, record.name)
+    lam = lam_c + mu * curve.induced_velocity_ratio
+    collective = (2.0 * ct / a + lam * k.s1 - k.t2) / k.s2  # C_T = (a/2)(θ S2 + T2 − λ S1)
+    mean_alpha, cd0, cq0 = _profile(rotor, k, ct)
+    cq = lam * ct + cq0  # Eq. (2.6.57) signed
+    power_scale = dynamic * tip_speed
+    v_h = mu * tip_speed
+    v = curve.induced_velocity_ratio * v_h
+    thrust = ct * dynamic
+    warnings = mean_stall_warnings(rotor, mean_alpha) + empirical_state_warnings(curve.momentum_valid, record.name)
+    return DescentBladeElementResult(
+        thrust_coefficient=ct, torque_coefficient=cq, power_coefficient=cq, inflow_ratio=lam, climb_inflow_ratio=lam_c,
+        collective=collective, climb_rate=climb_rate, climb_ratio=curve.climb_ratio,
+        induced_velocity_ratio=curve.induced_velocity_ratio, induced_velocity=v, hover_induced_velocity=v_h,
+        mean_angle_of_attack=mean_alpha, profile_drag_coefficient=cd0, thrust=thrust,
+        torque=cq * dynamic * rotor.radius, power=cq * power_scale, induced_power=thrust * v,
+        climb_power=thrust * climb_rate, profile_power=cq0 * power_scale, flight_state=curve.flight_state,
+        branch=curve.branch, momentum_valid=curve.momentum_valid, solidity=rotor.solidity, model=record.name,
+        iterations=0, warnings=tuple(warnings),
     )
 
 
