@@ -27,17 +27,24 @@ UNIT_SCALES = {"deg": 180.0 / math.pi}
 _OWN_FIELDS = frozenset({"models", "warnings", "units", "atmosphere"})
 
 
-def fill(model_class: type[BaseModel], sources: Any, sweep: bool, *, squeeze: bool = False, **given: Any) -> dict:
+def fill(model_class: type[BaseModel], sources: Any, sweep: bool, *, squeeze: bool = False, screen: Any = None,
+         **given: Any) -> dict:
     """The answer fields of ``model_class`` from engine result object(s) ``sources`` (the first that has the
     attribute serves), merged with the fields ``given`` explicitly. ``sweep``: whether the request is a sweep;
-    ``squeeze``: take the first row of (points x stations) arrays, for a single point's distribution."""
+    ``squeeze``: take the first row of (points x stations) arrays, for a single point's distribution; ``screen``: a
+    :class:`service.sweeps.Screen` whose per-point fields (number or list) are null at the points outside validity
+    (the engine's arrays cover the points it computed)."""
     sources = sources if isinstance(sources, tuple) else (sources,)
     values: dict[str, Any] = {}
     for index, shaped in _plan(model_class, frozenset(given), tuple(type(s) for s in sources)):
         for shape, mapping in shaped.items():
-            if mapping:
-                per_point = sweep if shape == "either" else shape == "list"
-                values.update(convert.fields(sources[index], per_point or squeeze, mapping, squeeze=squeeze))
+            if not mapping:
+                continue
+            if screen is not None and shape == "either":
+                values.update(screen.fields(sources[index], mapping))
+                continue
+            per_point = sweep if shape == "either" else shape == "list"
+            values.update(convert.fields(sources[index], per_point or squeeze, mapping, squeeze=squeeze))
     return values | given
 
 
@@ -78,4 +85,8 @@ def _shape(annotation: Any) -> str | None:
 
 
 def _is_float_list(annotation: Any) -> bool:
-    return get_origin(annotation) is list and get_args(annotation) == (float,)
+    """``list[float]``, or ``list[float | None]`` (a sweep's values, null where a point lies outside validity)."""
+    arguments = get_args(annotation)
+    if get_origin(annotation) is not list or len(arguments) != 1:
+        return False
+    return set(get_args(arguments[0]) or arguments) - {type(None)} == {float}

@@ -9,11 +9,15 @@ point says it); the engine computes the valid points only. A single operating po
 A router states each validity rule as a :class:`Check` (a mask over the operating points, cheap to compute, so it
 runs before any work), calls :func:`screen`, passes the engine :meth:`Screen.select` of each operating variable,
 and builds the per-point outputs with :meth:`Screen.values`, :meth:`Screen.labels` or :meth:`Screen.spread`; its
-response model adds the fields of :class:`SweepValidity`, and :meth:`Screen.answer` fills them.
+response model adds the fields of :class:`SweepValidity`, and :meth:`Screen.answer` fills them. A rule only the
+solve can decide (an engine entry point's ``failures``, :class:`rotor_engine.axial.analysis.PointFailure`, masks over
+the points it was given) becomes Checks by :func:`engine_checks` and is applied by :meth:`Screen.after`: the engine's
+arrays still cover every point it was given, and the outputs drop the newly invalid ones.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
@@ -21,8 +25,10 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
+from rotor_engine.errors import ConvergenceError, NoSolutionError, OutsideValidityError
+
 from . import convert
-from .errors import FieldProblem, ProblemError
+from .errors import ENGINE_TO_API_FIELD, FieldProblem, ProblemError
 from .schemas.base import ResponseModel
 
 #: Per-point answer types: a number for a single point; a list for a sweep, null at points outside validity.
@@ -35,7 +41,10 @@ class PointError(ResponseModel):
 
     index: int = Field(description="Position of the point in the sweep, from 0 [-].")
     field: str = Field(description="Request field whose value there lies outside the model's validity.")
-    value: float = Field(description="That field's value at the point, as validated [its SI unit, deg for angles].")
+    value: float | None = Field(
+        description="That field's value at the point, as validated [its SI unit, deg for angles]; null for a field "
+        "that is not a number (a model option)."
+    )
     reason: str = Field(description="Why, as the 422 of that single point says it.")
 
 
@@ -60,14 +69,36 @@ class Check:
     values: Any
     invalid: Any
     reason: str
+    title: str = "Outside model validity"
+    slug: str = "outside-validity"
 
 
-def outside_validity(field: str, reason: str) -> ProblemError:
+#: The single point's 422 title and slug of each engine error class (as service.errors answers them).
+_ENGINE_PROBLEMS = {
+    OutsideValidityError: ("Outside model validity", "outside-validity"),
+    NoSolutionError: ("No solution", "no-solution"),
+    ConvergenceError: ("Solver did not converge", "not-converged"),
+}
+
+
+def outside_validity(field: str, reason: str, title: str = "Outside model validity",
+                     slug: str = "outside-validity") -> ProblemError:
     """The 422 of a single point outside a model's validity (as the engine's errors are answered)."""
-    return ProblemError(
-        422, "Outside model validity", f"{field}: {reason}", slug="outside-validity",
-        errors=[FieldProblem(field=field, reason=reason)],
-    )
+    return ProblemError(422, title, f"{field}: {reason}", slug=slug, errors=[FieldProblem(field=field, reason=reason)])
+
+
+def engine_checks(failures, values: dict[str, Any], fields: dict[str, str] | None = None) -> list[Check]:
+    """Checks from an engine entry point's point failures (``parameter``, ``invalid``, ``reason``, ``error``): the
+    parameter named as the request field (``fields``, else :data:`service.errors.ENGINE_TO_API_FIELD`), its values
+    from ``values`` (request field → the values at the points the engine was given; NaN for a field not there)."""
+    fields = fields or {}
+    checks = []
+    for failure in failures:
+        field = fields.get(failure.parameter, ENGINE_TO_API_FIELD.get(failure.parameter, failure.parameter))
+        title, slug = next((problem for kind, problem in _ENGINE_PROBLEMS.items() if issubclass(failure.error, kind)),
+                           _ENGINE_PROBLEMS[OutsideValidityError])
+        checks.append(Check(field, values.get(field, np.nan), failure.invalid, failure.reason, title, slug))
+    return checks
 
 
 def screen(points: int, sweep: bool, checks: Iterable[Check] = ()) -> Screen:
@@ -80,13 +111,19 @@ def screen(points: int, sweep: bool, checks: Iterable[Check] = ()) -> Screen:
         if not invalid.any():
             continue
         if not sweep:
-            raise outside_validity(check.field, check.reason)
+            raise outside_validity(check.field, check.reason, check.title, check.slug)
         values = np.broadcast_to(np.asarray(check.values, dtype=float), (points,))
-        errors += [PointError(index=int(i), field=check.field, value=float(values[i]), reason=check.reason)
-                   for i in np.flatnonzero(invalid)]
+        fresh = invalid & valid  # a point is listed for the first rule it fails
+        errors += [PointError(index=int(i), field=check.field, value=_number(values[i]), reason=check.reason)
+                   for i in np.flatnonzero(fresh)]
         valid &= ~invalid
     errors.sort(key=lambda error: error.index)
-    return Screen(sweep, valid, tuple(errors))
+    return Screen(sweep, valid, tuple(errors), valid.copy())
+
+
+def _number(value) -> float | None:
+    value = float(value)
+    return value if math.isfinite(value) else None
 
 
 @dataclass(frozen=True)
@@ -96,11 +133,37 @@ class Screen:
     sweep: bool
     valid: np.ndarray
     errors: tuple[PointError, ...]
+    computed: np.ndarray | None = None  # the points the engine computes: the valid ones unless :meth:`after` says
+
+    def __post_init__(self) -> None:
+        if self.computed is None:
+            object.__setattr__(self, "computed", self.valid)
 
     @property
     def count(self) -> int:
-        """Number of valid points (the length of the engine's per-point arrays)."""
-        return int(np.count_nonzero(self.valid))
+        """Number of points the engine computes (the length of its per-point arrays)."""
+        return int(np.count_nonzero(self.computed))
+
+    @property
+    def indices(self) -> np.ndarray:
+        """Positions in the sweep of the points the engine computes."""
+        return np.flatnonzero(self.computed)
+
+    def after(self, checks: Iterable[Check]) -> Screen:
+        """This screen with the rules found while solving: each Check's mask (and values) over the computed points.
+        A single point that fails one raises its 422; a sweep's failing points become null in the outputs."""
+        points = self.valid.size
+        positions = self.indices
+        widened = []
+        for check in checks:
+            invalid = np.zeros(points, dtype=bool)
+            invalid[positions] = np.broadcast_to(np.asarray(check.invalid, dtype=bool), positions.shape)
+            values = np.full(points, np.nan)
+            values[positions] = np.broadcast_to(np.asarray(check.values, dtype=float), positions.shape)
+            widened.append(Check(check.field, values, invalid, check.reason, check.title, check.slug))
+        later = screen(points, self.sweep, widened)
+        errors = tuple(sorted(self.errors + later.errors, key=lambda error: error.index))
+        return Screen(self.sweep, self.valid & later.valid, errors, self.computed)
 
     @property
     def all_valid(self) -> bool:
@@ -113,29 +176,53 @@ class Screen:
         if not isinstance(value, list):
             return value
         array = np.asarray(value, dtype=float)
-        return array if self.all_valid else array[self.valid]
+        return array if self.computed.all() else array[self.computed]
+
+    @property
+    def _kept(self) -> np.ndarray:
+        """Which computed points are still valid."""
+        return self.valid[self.computed]
 
     def spread(self, items: list) -> Any:
-        """Per-point JSON items of the valid points → the answer's value: the one item of a single point, or the
+        """Per-point JSON items of the computed points → the answer's value: the one item of a single point, or the
         sweep's list with null at the invalid points."""
         if not self.sweep:
             return items[0]
         if self.all_valid:
             return items
         out: list = [None] * len(self.valid)
-        for index, item in zip(np.flatnonzero(self.valid).tolist(), items, strict=True):
-            out[index] = item
+        for index, item, kept in zip(self.indices.tolist(), items, self._kept.tolist(), strict=True):
+            out[index] = item if kept else None
         return out
 
-    def values(self, values, scale: float = 1.0, name: str = "result") -> Any:
-        """Engine values at the valid points (scaled) → the answer's per-point field; a non-finite value is refused
-        with a 422 naming the output, as :func:`service.convert.per_point` does."""
+    def values(self, values, scale: float = 1.0, name: str = "result", defined=None) -> Any:
+        """Engine values at the computed points (scaled) → the answer's per-point field, null at invalid points (and
+        where ``defined`` is false: a quantity the model leaves undefined there); any other non-finite value is
+        refused with a 422 naming the output, as :func:`service.convert.per_point` does."""
+        array = np.broadcast_to(np.asarray(values, dtype=float), (self.count,))
+        keep = self._kept if defined is None else self._kept & np.broadcast_to(defined, (self.count,))
         if not self.sweep:
-            return convert.per_point(values, False, scale, name)
-        return self.spread(convert.per_point(np.broadcast_to(values, (self.count,)), True, scale, name))
+            return convert.per_point(array, False, scale, name) if keep.all() else None
+        if not keep.all():
+            array = np.where(keep, array, 0.0)
+        items = convert.per_point(array, True, scale, name)
+        return self.spread(items if keep.all() else [v if k else None for v, k in zip(items, keep.tolist())])
+
+    def rows(self, values, scale: float = 1.0, name: str = "result") -> Any:
+        """Engine (points × stations) values at the computed points → the answer's per-point rows (one row for a
+        single point), null rows at invalid points; a non-finite value in a valid row is refused as by
+        :meth:`values`."""
+        array = np.asarray(values)
+        if array.dtype.kind == "f" or array.dtype.kind == "i":
+            kept = array[self._kept] if not self._kept.all() else array
+            convert.per_point(kept, True, scale, name)  # the finiteness check
+            listed = (array * scale).tolist() if scale != 1.0 else array.tolist()
+        else:
+            listed = array.tolist()
+        return self.spread(listed)
 
     def labels(self, values) -> Any:
-        """Engine booleans or strings at the valid points → the answer's per-point field."""
+        """Engine booleans or strings at the computed points → the answer's per-point field."""
         return self.spread(np.broadcast_to(np.asarray(values), (self.count,)).tolist())
 
     def fields(self, result, mapping: dict[str, tuple[str, float]]) -> dict[str, Any]:

@@ -623,6 +623,22 @@ def vertical_envelope(rotor: Rotor, omega: float, air_density: float, weight, cl
                     result.momentum_valid)
 
 
+def ground_effect_checks(radius: float, height, model: str, forward_speed=0.0) -> list[PointFailure]:
+    """The rules of :func:`ground_effect` per point, before any work: z/R at least the model's minimum, no forward
+    speed with a hover-only model."""
+    height, speed = np.broadcast_arrays(np.atleast_1d(np.asarray(height, dtype=float)),
+                                        np.atleast_1d(np.asarray(0.0 if forward_speed is None else forward_speed,
+                                                                 dtype=float)))
+    record = ground_effect_models.GROUND_EFFECT_MODELS.get(model)
+    if record is None:
+        return []
+    failures = [PointFailure("height", height / radius < record.minimum_height_ratio,
+                             ground_effect_models.below_range_reason(model))]
+    if not record.forward_flight:
+        failures.append(PointFailure("forward_speed", speed > 0, ground_effect_models.hover_only_reason(model)))
+    return [f for f in failures if f.invalid.any()]
+
+
 def ground_effect(radius: float, height, model: str, air_density: float, *, forward_speed=None,
                   induced_velocity=None, thrust=None, thrust_coefficient=None, solidity=None,
                   profile_drag_coefficient=None):

@@ -573,7 +573,8 @@ def _station_warnings(ctx: _Context, raw) -> list[str]:
     if s.thrust_reversed.any():
         out.append("stations with reversed (negative) thrust, solved in their mirrored frame, at operating "
                    f"point(s) {offending_indices(s.thrust_reversed.any(axis=1))}")
-    upflow_in_climb = s.negative_inflow & (raw["lam_c"] >= 0.0)[:, None]
+    # upflow at a reversed-thrust station is its mirror image's downflow, where momentum holds
+    upflow_in_climb = s.negative_inflow & ~s.thrust_reversed & (raw["lam_c"] >= 0.0)[:, None]
     if upflow_in_climb.any():
         out.append("upflow through the disk (λ < 0) at stations in hover or climb at operating point(s) "
                    f"{offending_indices(upflow_in_climb.any(axis=1))}: momentum theory does not hold there")

@@ -151,6 +151,17 @@ class GroundEffectResult:
     warnings: tuple[str, ...]
 
 
+def below_range_reason(model: GroundEffectModel) -> str:
+    """Why a height below a model's range is refused (as :func:`ground_effect`'s error says it)."""
+    record = GROUND_EFFECT_MODELS[model]
+    return f"the {model!r} ground-effect model needs z/R >= {record.minimum_height_ratio:g}: {record.below_range_note}"
+
+
+def hover_only_reason(model: GroundEffectModel) -> str:
+    """Why a forward speed is refused by a hover-only model."""
+    return f"the {model!r} model covers hover only (forward_speed = 0)"
+
+
 def ground_effect(
     rotor_radius: float,
     height,
@@ -207,8 +218,7 @@ def ground_effect(
     require(forward_speed >= 0, OutsideValidityError, "forward speed must be >= 0", parameter="forward_speed")
     moving = bool(np.any(forward_speed > 0))
     if moving and not record.forward_flight:
-        raise OutsideValidityError(f"the {model!r} model covers hover only (forward_speed = 0)",
-                                   parameter="forward_speed")
+        raise OutsideValidityError(hover_only_reason(model), parameter="forward_speed")
     if moving and induced_velocity is None:
         raise RotorEngineError("forward speed needs the induced velocity v_i", parameter="induced_velocity")
     if induced_velocity is None:
@@ -220,13 +230,8 @@ def ground_effect(
         speed_ratio = forward_speed / induced_velocity  # μ/λ_i = V/v_i
     height_ratio = height / rotor_radius
     height_ratio, speed_ratio = np.broadcast_arrays(height_ratio, speed_ratio)
-    require(
-        height_ratio >= record.minimum_height_ratio,
-        OutsideValidityError,
-        f"the {model!r} ground-effect model needs z/R >= {record.minimum_height_ratio:g}: "
-        f"{record.below_range_note}",
-        parameter="height",
-    )
+    require(height_ratio >= record.minimum_height_ratio, OutsideValidityError, below_range_reason(model),
+            parameter="height")
     thrust_ratio, power_ratio = record.function(height_ratio, speed_ratio)
     warnings = []
     beyond = height_ratio > record.maximum_height_ratio

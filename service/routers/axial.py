@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
 from fastapi import Query, Request
 
 from rotor_engine.axial import analysis
 
-from .. import convert, cost
+from .. import convert, cost, sweeps
 from ..adapter import fill
 from ..config import settings_of
 from ..execution import answer
@@ -99,29 +102,66 @@ def _blade_element(body: BladeElementRequest, sweep: bool, units: UnitSystem, ro
     air = convert.air_state(body.atmosphere)
     rotor = convert.rotor(body.rotor, body.airfoils, rotors)
     omega = convert.omega(body.rotor)
+    points, operating = _points(body)
+    collective = None if body.collective is None else convert.radians(body.collective)
+    checks = analysis.uniform_inflow_checks(rotor, omega, climb_rate=body.climb_rate, collective=collective,
+                                            tip_loss=body.tip_loss)
+    screen = sweeps.screen(points, sweep, sweeps.engine_checks(checks, operating))
     found = analysis.uniform_inflow(
         rotor,
         omega,
         air.density,
-        collective=None if body.collective is None else convert.radians(body.collective),
-        thrust=body.thrust,
-        thrust_coefficient=body.ct,
-        climb_rate=body.climb_rate,
+        collective=None if collective is None else screen.select(_listed(collective)),
+        thrust=screen.select(body.thrust),
+        thrust_coefficient=screen.select(body.ct),
+        climb_rate=screen.select(body.climb_rate),
         tip_loss=body.tip_loss,
         induced_power_factor=body.induced_power_factor,
+        induced_velocity_model=body.induced_velocity_model,
+        speed_of_sound=air.speed_of_sound,
     )
+    screen = screen.after(sweeps.engine_checks(found.failures, _at(operating, screen)))
     result = found.result
     answer = fill(
         BladeElementResponse,
         result,
         sweep,
-        climb_rate=convert.per_point(result.climb_inflow_ratio, sweep, omega * rotor.radius),
+        screen=screen,
+        **screen.answer(),
+        climb_rate=screen.values(result.climb_inflow_ratio, omega * rotor.radius, "climb_rate"),
+        figure_of_merit=screen.values(result.figure_of_merit, name="figure_of_merit", defined=~found.descending),
+        flight_state=screen.labels(found.flight_state),
+        momentum_valid=screen.labels(found.momentum_valid),
+        **_rotor_speed(omega, rotor),
         solidity=result.solidity,
-        omega=omega,
-        tip_speed=omega * rotor.radius,
         **_common(found, air, body.rotor.ignored_inputs()),
     )
     return convert.finish(BladeElementResponse(**answer), units)
+
+
+def _points(body) -> tuple[int, dict]:
+    """The number of operating points and the operating variables broadcast over them, by request field (the
+    values a point error reports: degrees for the collective)."""
+    names = ("collective", "thrust", "ct", "climb_rate")
+    given = {name: np.asarray(getattr(body, name), dtype=float) for name in names if getattr(body, name) is not None}
+    arrays = np.broadcast_arrays(*given.values())
+    arrays = [np.atleast_1d(a) for a in arrays]
+    return arrays[0].size, dict(zip(given, arrays, strict=True))
+
+
+def _at(operating: dict, screen: sweeps.Screen) -> dict:
+    """The operating variables at the points the engine computed."""
+    return {name: values[screen.computed] if values.size > 1 else values for name, values in operating.items()}
+
+
+def _listed(value):
+    """An array (a converted sweep) as the list :meth:`sweeps.Screen.select` takes; a number as it is."""
+    return value.tolist() if isinstance(value, np.ndarray) else value
+
+
+def _rotor_speed(omega: float, rotor) -> dict:
+    """The answer's rotor speed: Ω [rad/s], ΩR [m/s] and rpm (30Ω/π)."""
+    return {"omega": omega, "tip_speed": omega * rotor.radius, "rpm": omega * 30.0 / math.pi}
 
 
 @router.post("/climb", response_model=ClimbResponse, summary="Vertical climb: power curve, or climb rate from power")
@@ -179,54 +219,83 @@ def _bemt(body: BemtRequest, sweep: bool, units: UnitSystem, rotors: RotorCache)
     air = convert.air_state(body.atmosphere)
     rotor = convert.rotor(body.rotor, body.airfoils, rotors)
     omega = convert.omega(body.rotor)
+    points, operating = _points(body)
+    collective = None if body.collective is None else convert.radians(body.collective)
+    checks = analysis.bemt_checks(rotor, omega, climb_rate=body.climb_rate, collective=collective,
+                                  root_loss=body.root_loss, stations=body.stations, spacing=body.station_spacing)
+    screen = sweeps.screen(points, sweep, sweeps.engine_checks(checks, operating))
     found = analysis.bemt(
         rotor,
         omega,
         air.density,
-        climb_rate=body.climb_rate,
-        collective=None if body.collective is None else convert.radians(body.collective),
-        thrust=body.thrust,
-        thrust_coefficient=body.ct,
+        climb_rate=screen.select(body.climb_rate),
+        collective=None if collective is None else screen.select(_listed(collective)),
+        thrust=screen.select(body.thrust),
+        thrust_coefficient=screen.select(body.ct),
         stations=body.stations,
         spacing=body.station_spacing,
         tip_loss=body.tip_loss,
         root_loss=body.root_loss,
         induced_velocity_model=body.induced_velocity_model,
         speed_of_sound=air.speed_of_sound,
+        dynamic_viscosity=air.dynamic_viscosity,
     )
+    screen = screen.after(sweeps.engine_checks(found.failures, _at(operating, screen)))
     result = found.result
     distribution = None
     if body.include_distribution:
-        distribution = _bemt_distribution(result.stations, found.descending, sweep)
-    ideal = {} if found.descending else convert.fields(result, sweep, {n: (n, 1.0) for n in _IDEAL})
+        distribution = _bemt_distribution(result.stations, bool(np.any(found.descending)), screen, air)
+    ideal = {name: screen.values(getattr(result, name), name=name, defined=np.isfinite(getattr(result, name)))
+             for name in _IDEAL}
     answer = fill(
         BemtResponse,
         result,
         sweep,
-        flight_state=convert.labels(found.flight_state, sweep),
-        momentum_valid=convert.labels(found.momentum_valid, sweep),
-        **{name: ideal.get(name) for name in _IDEAL},
-        climb_rate=convert.per_point(result.climb_inflow_ratio, sweep, omega * rotor.radius),
-        converged=convert.labels(result.converged, sweep),
+        screen=screen,
+        **screen.answer(),
+        flight_state=screen.labels(found.flight_state),
+        momentum_valid=screen.labels(found.momentum_valid),
+        **ideal,
+        climb_rate=screen.values(result.climb_inflow_ratio, omega * rotor.radius, "climb_rate"),
+        converged=screen.labels(result.converged),
         iterations=result.iterations,
         solidity=result.solidity,
-        omega=omega,
-        tip_speed=omega * rotor.radius,
+        **_rotor_speed(omega, rotor),
         distribution=distribution,
         **_common(found, air, body.rotor.ignored_inputs()),
     )
     return convert.finish(BemtResponse(**answer), units)
 
 
-#: Measures of a rotor's efficiency that the descent solver leaves undefined.
+#: Measures of a rotor's efficiency that the descent solver leaves undefined (NaN there: null).
 _IDEAL = ("figure_of_merit", "induced_power_factor")
+#: Distribution fields → the stations' attribute and scale.
+_STATION_FIELDS = {
+    "x": ("x", 1.0),
+    "inflow_ratio": ("inflow_ratio", 1.0),
+    "inflow_angle": ("inflow_angle", convert.DEGREES),
+    "angle_of_attack": ("angle_of_attack", convert.DEGREES),
+    "lift_coefficient": ("lift_coefficient", 1.0),
+    "drag_coefficient": ("drag_coefficient", 1.0),
+    "tip_loss_factor": ("tip_loss_factor", 1.0),
+    "dct_dx": ("dct_dx", 1.0),
+    "dcq_dx": ("dcq_dx", 1.0),
+    "r": ("radius", 1.0),
+    "dt_dr": ("thrust_per_length", 1.0),
+    "dq_dr": ("torque_per_length", 1.0),
+    "velocity": ("velocity", 1.0),
+    "chord": ("chord", 1.0),
+}
 
 
-def _bemt_distribution(stations, descending: bool, sweep: bool) -> BemtDistribution:
-    def rows(name):
-        return getattr(stations, name).tolist() if sweep else getattr(stations, name)[0].tolist()
-
-    flags = {name: rows(name) for name in ("negative_inflow", "momentum_valid", "flight_state")} if descending else {}
-    return BemtDistribution(
-        **fill(BemtDistribution, stations, True, squeeze=not sweep, stalled=rows("stalled"), **flags)
-    )
+def _bemt_distribution(stations, descending: bool, screen: sweeps.Screen, air) -> BemtDistribution:
+    rows = {name: screen.rows(getattr(stations, attribute), scale, name)
+            for name, (attribute, scale) in _STATION_FIELDS.items()}
+    labels = ("stalled", "negative_inflow", "momentum_valid", "flight_state") if descending else ("stalled",)
+    flags = {name: screen.rows(getattr(stations, name)) for name in labels}
+    section = {
+        "mach_number": None if air.speed_of_sound is None else screen.rows(stations.mach_number, 1.0, "mach_number"),
+        "reynolds_number": None if air.dynamic_viscosity is None
+        else screen.rows(stations.reynolds_number, 1.0, "reynolds_number"),
+    }
+    return BemtDistribution(**rows, **flags, **section)

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import numpy as np
 from fastapi import Query, Request
 
 from rotor_engine.axial import analysis
 
-from .. import convert, cost
+from .. import convert, cost, sweeps
 from ..adapter import fill
 from ..config import settings_of
 from ..execution import answer
@@ -36,12 +37,18 @@ async def ground_effect_ratios(
 def _ground_effect(body: GroundEffectRequest, sweep: bool, units: UnitSystem, rotors: RotorCache
                    ) -> GroundEffectResponse:
     air = convert.air_state(body.atmosphere)
+    points, sweep = convert.check_sweep(10**9, height=body.height, forward_speed=body.forward_speed)
+    speed = 0.0 if body.forward_speed is None else body.forward_speed
+    height, forward = (np.atleast_1d(a) for a in np.broadcast_arrays(np.asarray(body.height, dtype=float),
+                                                                      np.asarray(speed, dtype=float)))
+    checks = analysis.ground_effect_checks(body.radius, body.height, body.model, body.forward_speed)
+    screen = sweeps.screen(points, sweep, sweeps.engine_checks(checks, {"height": height, "forward_speed": forward}))
     found = analysis.ground_effect(
         body.radius,
-        body.height,
+        screen.select(body.height),
         body.model,
         air.density,
-        forward_speed=body.forward_speed,
+        forward_speed=screen.select(body.forward_speed),
         induced_velocity=body.induced_velocity,
         thrust=body.thrust,
         thrust_coefficient=body.ct,
@@ -53,9 +60,11 @@ def _ground_effect(body: GroundEffectRequest, sweep: bool, units: UnitSystem, ro
         GroundEffectResponse,
         found.result,
         sweep,
-        height=convert.per_point(found.result.height_ratio, sweep, body.radius),
+        screen=screen,
+        **screen.answer(),
+        height=screen.values(found.result.height_ratio, body.radius, "height"),
         induced_velocity=found.quantities["induced_velocity"],
-        cq=None if cq is None else convert.per_point(cq, sweep),
+        cq=None if cq is None else screen.values(cq, name="cq"),
         models=found.notes,
         warnings=list(found.warnings),
         atmosphere=convert.atmosphere_out(air),

@@ -10,6 +10,7 @@ from pydantic_core import PydanticCustomError
 from rotor_engine.inflow.induced_velocity import InducedVelocityModelName
 
 from .airfoils import NamedAirfoils
+from ..sweeps import SweepValidity
 from .base import output
 from .common import (
     MAX_TIP_SPEED,
@@ -143,12 +144,18 @@ class OneOperatingVariable(ApiModel):
 
 
 class BladeElementRequest(OneOperatingVariable):
-    """Uniform-inflow blade element analysis in hover or climb (notes §2.1–2.4). Give exactly one of
-    collective, thrust or ct."""
+    """Uniform-inflow blade element analysis in any axial state (notes §2.1–2.4, §2.6). Give exactly one of
+    collective, thrust or ct (thrust and ct trim the collective, in descent too). Points are classified one by
+    one: hover and climb by momentum theory, descent (climb_rate < 0) by the induced-velocity curve."""
 
     rotor: RotorSpec
-    climb_rate: ClimbRate = 0.0
-    tip_loss: Literal["none", "betz"] = Field("none", description="Tip-loss model: none, or Betz's effective radius B.")
+    climb_rate: SignedClimbRate = 0.0
+    induced_velocity_model: InducedVelocityModelName = Field(
+        "johnson_quartic", description=INDUCED_VELOCITY_MODEL + " Used at the descent points."
+    )
+    tip_loss: Literal["none", "betz"] = Field(
+        "none", description="Tip-loss model: none, or Betz's effective radius B (hover and climb points only)."
+    )
     induced_power_factor: float = Field(1.0, ge=1, le=3, description="Induced-power factor κ [-].")
     airfoils: NamedAirfoils | None = Field(
         None, description="Named airfoils that rotor.airfoil (or its sections) can reference as {'ref': name}."
@@ -156,33 +163,47 @@ class BladeElementRequest(OneOperatingVariable):
     atmosphere: AtmosphereSpec | None = Field(None, description="Air; ISA sea level when absent.")
 
 
-class BladeElementResponse(AnalysisResponse):
-    """Uniform-inflow BET results; per-point fields are lists when any operating variable is a list."""
+PER_POINT = " Null at a point outside the model's validity (see valid and errors)."
 
-    collective: FloatOrList = output("Collective pitch at 0.75R {unit}.", "deg")
-    climb_rate: FloatOrList = output("Climb velocity V_c {unit}.", "m/s", us_unit="ft/min")
-    ct: FloatOrList = Field(description="Thrust coefficient C_T [-], Eq. (2.1.14).")
-    cq: FloatOrList = Field(description="Torque coefficient C_Q [-], Eq. (2.2.17).")
-    cp: FloatOrList = Field(description="Power coefficient C_P = C_Q [-], Eq. (2.2.20).")
-    ct_over_sigma: FloatOrList = Field(description="Blade loading C_T/σ [-].")
-    mean_lift_coefficient: FloatOrList = Field(description="Mean lift coefficient 6C_T/σ [-].")
-    mean_angle_of_attack: FloatOrList = output("Mean angle of attack 6C_T/(σa) {unit}.", "deg")
-    profile_drag_coefficient: FloatOrList = Field(description="C_d0 at the mean angle of attack [-], Eq. (2.2.27).")
-    inflow_ratio: FloatOrList = Field(description="Inflow ratio λ = (V_c + v)/(ΩR) [-].")
-    induced_velocity: FloatOrList = output("Induced velocity v {unit}.", "m/s")
-    tip_loss_factor: FloatOrList = Field(description="Betz effective radius B [-] (1 without tip loss), §2.4.")
-    thrust: FloatOrList = output("Thrust T {unit}.", "N")
-    torque: FloatOrList = output("Shaft torque Q {unit}.", "N*m")
-    power: FloatOrList = output("Shaft power P = QΩ {unit}, Eq. (2.2.19).", "W")
-    induced_power: FloatOrList = output("Induced power κ T v {unit}.", "W")
-    climb_power: FloatOrList = output("Climb power T V_c {unit}.", "W")
-    profile_power: FloatOrList = output("Profile power {unit}.", "W")
-    figure_of_merit: FloatOrList = Field(
-        description="Ideal momentum power T(V_c + v) over shaft power [-]: the figure of merit, Eq. (2.2.26), in hover."
+
+class BladeElementResponse(SweepValidity, AnalysisResponse):
+    """Uniform-inflow BET results; per-point fields are lists when any operating variable is a list, null at the
+    points outside validity."""
+
+    collective: NullableFloats = output("Collective pitch at 0.75R {unit}.", "deg")
+    climb_rate: NullableFloats = output("Climb velocity V_c {unit}, negative in descent.", "m/s", us_unit="ft/min")
+    ct: NullableFloats = Field(description="Thrust coefficient C_T [-], Eq. (2.1.14); negative for a hover point "
+                               "whose blade pushes air up (the mirror image of the positive one).")
+    cq: NullableFloats = Field(description="Torque coefficient C_Q [-], Eq. (2.2.17).")
+    cp: NullableFloats = Field(description="Power coefficient C_P = C_Q [-], Eq. (2.2.20).")
+    ct_over_sigma: NullableFloats = Field(description="Blade loading C_T/σ [-].")
+    mean_lift_coefficient: NullableFloats = Field(description="Mean lift coefficient 6C_T/σ [-].")
+    mean_angle_of_attack: NullableFloats = output("Mean angle of attack 6C_T/(σa) {unit}.", "deg")
+    profile_drag_coefficient: NullableFloats = Field(description="C_d0 at the mean angle of attack [-], Eq. (2.2.27).")
+    inflow_ratio: NullableFloats = Field(description="Inflow ratio λ = (V_c + v)/(ΩR) [-].")
+    induced_velocity: NullableFloats = output("Induced velocity v {unit}.", "m/s")
+    tip_loss_factor: NullableFloats = Field(description="Betz effective radius B [-] (1 without tip loss), §2.4.")
+    thrust: NullableFloats = output("Thrust T {unit}.", "N")
+    torque: NullableFloats = output("Shaft torque Q {unit}.", "N*m")
+    power: NullableFloats = output("Shaft power P = QΩ {unit}, Eq. (2.2.19).", "W")
+    induced_power: NullableFloats = output("Induced power κ T v {unit}.", "W")
+    climb_power: NullableFloats = output("Climb power T V_c {unit}.", "W")
+    profile_power: NullableFloats = output("Profile power {unit}.", "W")
+    figure_of_merit: NullableFloats = Field(
+        description="Ideal momentum power T(V_c + v) over shaft power [-]: the figure of merit, Eq. (2.2.26), in "
+        "hover; null in descent."
+    )
+    flight_state: str | None | list[str | None] = Field(
+        description="Flight state of each point: normal_working in hover and climb; in descent from x = V_c/v_h "
+        "(vortex_ring, turbulent_wake or windmill_brake) [-]."
+    )
+    momentum_valid: bool | None | list[bool | None] = Field(
+        description="Whether momentum theory holds at the point [-] (false in the vortex ring and turbulent wake)."
     )
     solidity: float = Field(description="Thrust-weighted solidity σ [-].")
     omega: float = output("Rotor speed Ω {unit}.", "rad/s")
     tip_speed: float = output("Tip speed ΩR {unit}.", "m/s")
+    rpm: float = output("Rotor speed in revolutions per minute, 30Ω/π {unit}.", "rpm", us_unit="rpm")
 
 
 ExcessPower = sweep(
@@ -268,8 +289,10 @@ class ClimbResponse(AnalysisResponse):
 
 class BemtRequest(OneOperatingVariable):
     """Blade element momentum theory in axial flight (notes §2.4–2.6): the inflow λ(x) of every annulus.
-    Give exactly one of collective, thrust or ct (thrust and ct trim the collective, in hover and climb).
-    In descent (climb_rate < 0) each annulus follows the chosen induced-velocity curve locally."""
+    Give exactly one of collective, thrust or ct (thrust and ct trim the collective, in climb and descent).
+    Points are classified one by one: in descent (climb_rate < 0) each annulus follows the chosen
+    induced-velocity curve locally; a hover point whose blade pushes no air down (zero or negative thrust) is
+    solved as the mirror image of the positive one (flow up through the disk)."""
 
     rotor: RotorSpec
     climb_rate: SignedClimbRate = 0.0
@@ -281,7 +304,9 @@ class BemtRequest(OneOperatingVariable):
         "uniform", description="Radial cells: uniform, or cosine (clustered toward the tip)."
     )
     tip_loss: Literal["prandtl", "none"] = Field("prandtl", description="Tip-loss model: Prandtl's F, or none.")
-    root_loss: bool = Field(False, description="Apply Prandtl's loss at the root cut-out too.")
+    root_loss: bool = Field(
+        False, description="Apply Prandtl's loss at the root cut-out too (hover and climb points with positive thrust)."
+    )
     include_distribution: bool = Field(True, description="Return the spanwise distribution.")
     airfoils: NamedAirfoils | None = Field(
         None, description="Named airfoils that rotor.airfoil (or its sections) can reference as {'ref': name}."
@@ -289,7 +314,7 @@ class BemtRequest(OneOperatingVariable):
     atmosphere: AtmosphereSpec | None = Field(None, description="Air; ISA sea level when absent.")
 
 
-Matrix = list[float] | list[list[float]]
+Matrix = list[float] | list[list[float] | None]
 
 
 class BemtDistribution(ApiModel):
@@ -304,48 +329,67 @@ class BemtDistribution(ApiModel):
     tip_loss_factor: Matrix = Field(description="Prandtl loss factor F [-].")
     dct_dx: Matrix = Field(description="Thrust gradient dC_T/dx = (σ/2) C_l x² [-].")
     dcq_dx: Matrix = Field(description="Torque gradient dC_Q/dx = (σ/2)(φ C_l + C_d) x³ [-].")
-    stalled: list[bool] | list[list[bool]] = Field(description="Whether α exceeds the stall angle [-].")
-    negative_inflow: list[bool] | list[list[bool]] | None = Field(
+    stalled: list[bool] | list[list[bool] | None] = Field(description="Whether α exceeds the stall angle [-].")
+    negative_inflow: list[bool] | list[list[bool] | None] | None = Field(
         None, description="Descent only: stations with upflow through the annulus, λ < 0 [-]."
     )
-    momentum_valid: list[bool] | list[list[bool]] | None = Field(
+    momentum_valid: list[bool] | list[list[bool] | None] | None = Field(
         None, description="Descent only: stations where annulus momentum theory holds [-]."
     )
-    flight_state: list[str] | list[list[str]] | None = Field(
+    flight_state: list[str] | list[list[str] | None] | None = Field(
         None, description="Descent only: the local flight state of each annulus [-]."
     )
-
-
-class BemtResponse(AnalysisResponse):
-    """BEMT totals (lists for a sweep), the spanwise distribution and the solver's convergence."""
-
-    collective: FloatOrList = output("Collective pitch at 0.75R {unit}.", "deg")
-    climb_rate: FloatOrList = output("Climb velocity V_c {unit}.", "m/s", us_unit="ft/min")
-    ct: FloatOrList = Field(description="Thrust coefficient C_T = ∫dC_T [-].")
-    cq: FloatOrList = Field(description="Torque coefficient C_Q [-].")
-    cp: FloatOrList = Field(description="Power coefficient C_P = C_Q [-].")
-    ct_over_sigma: FloatOrList = Field(description="Blade loading C_T/σ [-].")
-    inflow_ratio: FloatOrList = Field(description="Disk-mean inflow ratio 2∫λx dx/(1 − x0²) [-].")
-    thrust: FloatOrList = output("Thrust T {unit}.", "N")
-    torque: FloatOrList = output("Shaft torque Q {unit}.", "N*m")
-    power: FloatOrList = output("Shaft power P {unit}.", "W")
-    induced_power: FloatOrList = output("Induced power ∫(λ − λ_c) dC_T, dimensional {unit}.", "W")
-    climb_power: FloatOrList = output("Climb power T V_c {unit}.", "W")
-    profile_power: FloatOrList = output("Profile power {unit}.", "W")
-    figure_of_merit: FloatOrList | None = Field(
-        description="Ideal momentum power over shaft power [-] (the FM in hover); null in descent."
+    r: Matrix = output("Station radius r = xR {unit}.", "m")
+    dt_dr: Matrix = output("Thrust per unit span dT/dr = ρA(ΩR)²(dC_T/dx)/R {unit}; ∫dT/dr dr = T.", "N/m",
+                           us_unit="lbf/ft")
+    dq_dr: Matrix = output("Torque per unit span dQ/dr = ρA(ΩR)² dC_Q/dx {unit} (N·m per m); ∫dQ/dr dr = Q.", "N")
+    velocity: Matrix = output("Section speed U = ΩR√(x² + λ²) {unit}.", "m/s")
+    chord: Matrix = output("Chord c(x) {unit}.", "m")
+    mach_number: Matrix | None = Field(
+        description="Section Mach number U/a [-]; null when the atmosphere gives no speed of sound (a density alone)."
     )
-    induced_power_factor: FloatOrList | None = Field(
+    reynolds_number: Matrix | None = Field(
+        description="Section Reynolds number ρUc/μ [-], μ by Sutherland's law at the air's temperature (ICAO: "
+        "μ = 1.458e-6 T^1.5/(T + 110.4) Pa s); null when the atmosphere gives no temperature (a density alone)."
+    )
+
+
+class BemtResponse(SweepValidity, AnalysisResponse):
+    """BEMT totals (lists for a sweep, null at the points outside validity), the spanwise distribution and the
+    solver's convergence."""
+
+    collective: NullableFloats = output("Collective pitch at 0.75R {unit}.", "deg")
+    climb_rate: NullableFloats = output("Climb velocity V_c {unit}.", "m/s", us_unit="ft/min")
+    ct: NullableFloats = Field(description="Thrust coefficient C_T = ∫dC_T [-].")
+    cq: NullableFloats = Field(description="Torque coefficient C_Q [-].")
+    cp: NullableFloats = Field(description="Power coefficient C_P = C_Q [-].")
+    ct_over_sigma: NullableFloats = Field(description="Blade loading C_T/σ [-].")
+    inflow_ratio: NullableFloats = Field(description="Disk-mean inflow ratio 2∫λx dx/(1 − x0²) [-].")
+    thrust: NullableFloats = output("Thrust T {unit}.", "N")
+    torque: NullableFloats = output("Shaft torque Q {unit}.", "N*m")
+    power: NullableFloats = output("Shaft power P {unit}.", "W")
+    induced_power: NullableFloats = output("Induced power ∫(λ − λ_c) dC_T, dimensional {unit}.", "W")
+    climb_power: NullableFloats = output("Climb power T V_c {unit}.", "W")
+    profile_power: NullableFloats = output("Profile power {unit}.", "W")
+    figure_of_merit: NullableFloats = Field(
+        description="Ideal momentum power over shaft power [-] (the FM in hover; a mirrored hover point's is its mirror image's, with |C_T|); null in descent."
+    )
+    induced_power_factor: NullableFloats = Field(
         description="κ = induced power over the ideal momentum induced power [-]; null in descent."
     )
-    flight_state: str | list[str] = Field(description="Flight state of the disk, from x = V_c/v_h [-].")
-    momentum_valid: bool | list[bool] = Field(description="Whether momentum theory holds for the disk [-].")
-    converged: bool | list[bool] = Field(description="Whether the inflow iteration met its tolerance [-].")
+    flight_state: str | None | list[str | None] = Field(description="Flight state of the disk, from x = V_c/v_h [-].")
+    momentum_valid: bool | None | list[bool | None] = Field(
+        description="Whether momentum theory holds for the disk [-]."
+    )
+    converged: bool | None | list[bool | None] = Field(
+        description="Whether the inflow iteration met its tolerance [-]."
+    )
     iterations: int = Field(description="Inflow iterations used (largest over the points) [-].")
-    residual: FloatOrList = Field(description="Largest blade-element minus momentum thrust residual per point [-].")
+    residual: NullableFloats = Field(description="Largest blade-element minus momentum thrust residual per point [-].")
     solidity: float = Field(description="Thrust-weighted solidity σ [-].")
     omega: float = output("Rotor speed Ω {unit}.", "rad/s")
     tip_speed: float = output("Tip speed ΩR {unit}.", "m/s")
+    rpm: float = output("Rotor speed in revolutions per minute, 30Ω/π {unit}.", "rpm", us_unit="rpm")
     distribution: BemtDistribution | None = Field(
         description="Spanwise results; null when include_distribution is false."
     )

@@ -9,7 +9,8 @@ from pydantic_core import PydanticCustomError
 
 from rotor_engine.inflow.ground_effect import GROUND_EFFECT_MODELS
 
-from .axial import FloatOrList
+from ..sweeps import SweepValidity
+from .axial import NullableFloats
 from .base import output
 from .common import AnalysisResponse, ApiModel, AtmosphereSpec, Radius, quantity, sweep
 
@@ -68,17 +69,18 @@ class GroundEffectRequest(ApiModel):
         return self
 
 
-class GroundEffectResponse(AnalysisResponse):
-    """Ground-effect ratios; per-point fields are lists when height or forward_speed is a list."""
+class GroundEffectResponse(SweepValidity, AnalysisResponse):
+    """Ground-effect ratios; per-point fields are lists when height or forward_speed is a list, null at a height
+    below the model's range (see valid and errors)."""
 
-    height: FloatOrList = output("Height z {unit}.", "m")
-    height_ratio: FloatOrList = Field(description="z/R [-].")
-    thrust_ratio: FloatOrList = Field(description="T/T∞ at constant power, K₁ [-].")
-    power_ratio: FloatOrList = Field(
+    height: NullableFloats = output("Height z {unit}.", "m")
+    height_ratio: NullableFloats = Field(description="z/R [-].")
+    thrust_ratio: NullableFloats = Field(description="T/T∞ at constant power, K₁ [-].")
+    power_ratio: NullableFloats = Field(
         description="Induced power P/P∞ at constant thrust [-] (K₁^(-3/2) for Cheeseman–Bennett)."
     )
-    speed_ratio: FloatOrList = Field(description="Forward speed over induced velocity V/v_i [-].")
+    speed_ratio: NullableFloats = Field(description="Forward speed over induced velocity V/v_i [-].")
     induced_velocity: float | None = output("Induced velocity out of ground effect used {unit}.", "m/s")
-    cq: FloatOrList | None = Field(
+    cq: NullableFloats = Field(
         description="Hover C_Q in ground effect at constant power, σC_d0/8 + (C_T/K₁)^1.5/√2 [-]."
     )

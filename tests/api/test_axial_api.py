@@ -94,11 +94,20 @@ async def test_blade_element_omega_equals_tip_speed_over_radius(client):
     assert a["power"] == pytest.approx(b["power"])
 
 
-async def test_blade_element_negative_inflow_in_hover_is_422_saying_why(client):
-    r = await client.post("/v1/axial/blade-element", json={"rotor": ROTOR, "collective": [4.0, -3.0]})
-    body = assert_problem(r, 422, "collective")
-    assert "operating point(s) [1]" in body["detail"]
-    assert body["type"] == "/problems/outside-validity"
+async def test_blade_element_negative_collective_in_climb_is_null_with_its_reason(client):
+    # the old whole-request 422 ("operating point(s) [1]") is now a 200 with a null point: climb keeps its 422 alone
+    r = await client.post("/v1/axial/blade-element",
+                          json={"rotor": ROTOR, "collective": [4.0, -3.0], "climb_rate": 5.0})
+    assert r.status_code == 200, r.text
+    body = r.json()
+    assert body["valid"] == [True, False] and body["ct"][1] is None and body["power"][1] is None
+    (error,) = body["errors"]
+    assert error["index"] == 1 and error["field"] == "collective" and error["value"] == -3.0
+    single = assert_problem(await client.post("/v1/axial/blade-element",
+                                              json={"rotor": ROTOR, "collective": -3.0, "climb_rate": 5.0}),
+                            422, "collective")
+    assert single["errors"][0]["reason"] == error["reason"]
+    assert single["type"] == "/problems/outside-validity"
 
 
 async def test_blade_element_needs_a_rotor_speed(client):

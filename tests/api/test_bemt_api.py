@@ -100,7 +100,11 @@ async def test_bemt_errors(client):
         422,
         "stations",
     )
-    assert_problem(await client.post("/v1/axial/bemt", json={"rotor": ROTOR, "collective": -6.0}), 422, "collective")
+    assert_problem(
+        await client.post("/v1/axial/bemt", json={"rotor": ROTOR, "collective": -6.0, "climb_rate": 2.0}),
+        422,
+        "collective",
+    )
     assert_problem(
         await client.post("/v1/axial/bemt", json={"rotor": ROTOR, "collective": 6, "tip_loss": "betz"}), 422, "tip_loss"
     )
