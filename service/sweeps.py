@@ -149,9 +149,10 @@ class Screen:
         """Positions in the sweep of the points the engine computes."""
         return np.flatnonzero(self.computed)
 
-    def after(self, checks: Iterable[Check]) -> Screen:
+    def after(self, checks: Iterable[Check], dropped: bool = False) -> Screen:
         """This screen with the rules found while solving: each Check's mask (and values) over the computed points.
-        A single point that fails one raises its 422; a sweep's failing points become null in the outputs."""
+        A single point that fails one raises its 422; a sweep's failing points become null in the outputs.
+        ``dropped``: the engine left the failing points out of its arrays (they are no longer computed)."""
         points = self.valid.size
         positions = self.indices
         widened = []
@@ -163,7 +164,8 @@ class Screen:
             widened.append(Check(check.field, values, invalid, check.reason, check.title, check.slug))
         later = screen(points, self.sweep, widened)
         errors = tuple(sorted(self.errors + later.errors, key=lambda error: error.index))
-        return Screen(self.sweep, self.valid & later.valid, errors, self.computed)
+        computed = self.computed & later.valid if dropped else self.computed
+        return Screen(self.sweep, self.valid & later.valid, errors, computed)
 
     @property
     def all_valid(self) -> bool:

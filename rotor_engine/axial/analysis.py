@@ -596,15 +596,25 @@ _AUTOROTATION_NOTES = {
 def vertical_autorotation(method: str, rotor: Rotor, air_density: float, weight, collective, model: str, *,
                           stations: int, tip_loss: str):
     """Vertical autorotation, power off (§2.7), by uniform-inflow BET (``method="uniform"``) or BEMT: the
-    collective [rad] sweep of equilibria for a weight [N]."""
-    if method == "bemt":
-        result = bemt_autorotation.bemt_autorotation(rotor, air_density, weight, np.atleast_1d(collective), model,
-                                                     stations=stations, tip_loss=tip_loss)
-    else:
-        result = autorotation.vertical_autorotation(rotor, air_density, weight, collective, model)
+    collective [rad] sweep of equilibria for a weight [N]. A collective without an equilibrium (a refusal naming its
+    points) is left out of the result and listed in ``failures``; the result covers the others, in order."""
+    theta = np.atleast_1d(np.asarray(collective, dtype=float))
+
+    def solve(points):
+        if method == "bemt":
+            return bemt_autorotation.bemt_autorotation(rotor, air_density, weight, theta[points], model,
+                                                       stations=stations, tip_loss=tip_loss)
+        return autorotation.vertical_autorotation(rotor, air_density, weight, theta[points], model)
+
+    result, kept, failures = _dropping(solve, np.arange(theta.size), theta.size)
+    if result is None:  # no point has an equilibrium: the first reason is the request's
+        first = failures[0]
+        raise first.error(first.reason, parameter=first.parameter)
     notes = with_airfoil(_AUTOROTATION_NOTES[method] | {"induced_velocity": induced_velocity_note(model)},
                          rotor.airfoil)
-    return Analysis(result, notes, tuple(result.warnings), result.flight_state, result.momentum_valid)
+    warnings = tuple(result.warnings) + tuple(mach_notes(rotor.airfoil, None, False, "this autorotation model"))
+    return Analysis(result, notes, warnings, result.flight_state, result.momentum_valid,
+                    failures=tuple(failures))
 
 
 def vertical_envelope(rotor: Rotor, omega: float, air_density: float, weight, climb_rates, model: str):

@@ -8,7 +8,7 @@ from fastapi import Query, Request
 from rotor_engine.axial import analysis
 from rotor_engine.inflow import induced_velocity
 
-from .. import convert, cost
+from .. import convert, cost, sweeps
 from ..adapter import fill
 from ..config import settings_of
 from ..execution import answer
@@ -134,30 +134,45 @@ def _autorotation(body: AutorotationRequest, sweep: bool, units: UnitSystem, rot
         stations=body.stations,
         tip_loss=body.tip_loss,
     )
+    screen = sweeps.screen(*_sweep_of(body.collective, sweep))
+    screen = screen.after(sweeps.engine_checks(found.failures, {"collective": np.atleast_1d(body.collective)}),
+                          dropped=True)
     result = found.result
     distribution = None
     if body.method == "bemt":
         stations = result.stations
-        rows = stations.stalled.tolist() if sweep else stations.stalled[0].tolist()
         distribution = AutorotationDistribution(
-            **fill(AutorotationDistribution, stations, True, squeeze=not sweep, stalled=rows)
+            **{name: screen.rows(getattr(stations, name), scale, name) for name, scale in _AUTOROTATION_ROWS.items()},
+            stalled=screen.rows(stations.stalled),
         )
     stall_known = np.isfinite(result.stall_station) & (getattr(result, "stall_checked", True))
     answer = fill(
         AutorotationResponse,
         result,
         sweep,
-        stall_station=convert.nullable(result.stall_station, sweep, stall_known),
-        flight_state=convert.labels(found.flight_state, sweep),
-        momentum_valid=convert.labels(found.momentum_valid, sweep),
-        sustainable=convert.labels(result.sustainable, sweep),
+        screen=screen,
+        **screen.answer(),
+        stall_station=screen.values(result.stall_station, name="stall_station", defined=stall_known),
+        flight_state=screen.labels(found.flight_state),
+        momentum_valid=screen.labels(found.momentum_valid),
+        sustainable=screen.labels(result.sustainable),
+        rpm=screen.values(result.omega, 30.0 / np.pi, "rpm"),
         distribution=distribution,
         profile_drag_coefficient=None
         if body.method == "bemt"
-        else convert.per_point(result.profile_drag_coefficient, sweep, name="profile_drag_coefficient"),
+        else screen.values(result.profile_drag_coefficient, name="profile_drag_coefficient"),
         **_common(found, air, body.rotor.ignored_inputs(speed=False)),
     )
     return convert.finish(AutorotationResponse(**answer), units)
+
+
+#: The autorotation distribution's rows and their scales (engine radians → degrees).
+_AUTOROTATION_ROWS = {"x": 1.0, "dcq_dx": 1.0, "dct_dx": 1.0, "inflow_ratio": 1.0, "angle_of_attack": convert.DEGREES}
+
+
+def _sweep_of(value, sweep: bool) -> tuple[int, bool]:
+    """The point count of one operating variable and the sweep flag."""
+    return (len(value) if isinstance(value, list) else 1), sweep
 
 
 @router.post("/v1/axial/envelope", response_model=EnvelopeResponse, summary="Vertical flight envelope at T = W")

@@ -10,6 +10,7 @@ from pydantic_core import PydanticCustomError
 from rotor_engine.inflow.induced_velocity import InducedVelocityModelName
 
 from .airfoils import NamedAirfoils
+from ..sweeps import SweepValidity
 from .axial import INDUCED_VELOCITY_MODEL, FloatOrList, NullableFloats
 from .base import output
 from .common import AnalysisResponse, ApiModel, AtmosphereSpec, ResponseModel, RotorSpec, Weight, quantity, sweep
@@ -118,7 +119,7 @@ class AutorotationRequest(ApiModel):
     atmosphere: AtmosphereSpec | None = Field(None, description="Air; ISA sea level when absent.")
 
 
-Rows = list[float] | list[list[float]]
+Rows = list[float] | list[list[float] | None]
 
 
 class AutorotationDistribution(ResponseModel):
@@ -129,33 +130,34 @@ class AutorotationDistribution(ResponseModel):
     dct_dx: Rows = Field(description="Thrust gradient dC_T/dx [-].")
     inflow_ratio: Rows = Field(description="Local inflow ratio λ(x) [-] (< 0: upflow).")
     angle_of_attack: Rows = output("Angle of attack {unit}.", "deg")
-    stalled: list[bool] | list[list[bool]] = Field(description="Whether α exceeds the stall angle [-].")
+    stalled: list[bool] | list[list[bool] | None] = Field(description="Whether α exceeds the stall angle [-].")
 
 
-class AutorotationResponse(AnalysisResponse):
+class AutorotationResponse(SweepValidity, AnalysisResponse):
     """Autorotation equilibrium per collective; lists when collective is a list."""
 
-    collective: FloatOrList = output("Collective at 0.75R {unit}.", "deg")
-    inflow_ratio: FloatOrList = Field(description="λ < 0, an upflow [-], Eq. (2.7.63).")
-    ct: FloatOrList = Field(description="Thrust coefficient C_T [-], Eq. (2.7.62).")
-    cq: FloatOrList = Field(description="Torque coefficient, zero in autorotation [-].")
-    tip_speed: FloatOrList = output("Tip speed carrying the weight ΩR = √(W/(ρAC_T)) {unit}.", "m/s")
-    omega: FloatOrList = output("Rotor speed Ω {unit}.", "rad/s")
-    descent_rate: FloatOrList = output("Speed of descent {unit} (slowest equilibrium).", "m/s", us_unit="ft/min")
-    climb_rate: FloatOrList = output("Signed axial velocity V_c {unit}.", "m/s", us_unit="ft/min")
-    induced_velocity: FloatOrList = output("Induced velocity v {unit}.", "m/s")
-    net_inflow_ratio: FloatOrList = Field(description="(V_c + v)/v_h [-], Eq. (2.7.64).")
-    flight_state: str | list[str] = Field(description="Flight state of the descent [-].")
-    momentum_valid: bool | list[bool] = Field(description="Whether momentum theory holds there [-].")
-    equilibrium_station: FloatOrList = Field(description="x_e where the in-plane force vanishes [-] (Fig. 2.22).")
+    collective: NullableFloats = output("Collective at 0.75R {unit}.", "deg")
+    inflow_ratio: NullableFloats = Field(description="λ < 0, an upflow [-], Eq. (2.7.63).")
+    ct: NullableFloats = Field(description="Thrust coefficient C_T [-], Eq. (2.7.62).")
+    cq: NullableFloats = Field(description="Torque coefficient, zero in autorotation [-].")
+    tip_speed: NullableFloats = output("Tip speed carrying the weight ΩR = √(W/(ρAC_T)) {unit}.", "m/s")
+    omega: NullableFloats = output("Rotor speed Ω {unit}.", "rad/s")
+    rpm: NullableFloats = output("Rotor speed in revolutions per minute, 30Ω/π {unit}.", "rpm", us_unit="rpm")
+    descent_rate: NullableFloats = output("Speed of descent {unit} (slowest equilibrium).", "m/s", us_unit="ft/min")
+    climb_rate: NullableFloats = output("Signed axial velocity V_c {unit}.", "m/s", us_unit="ft/min")
+    induced_velocity: NullableFloats = output("Induced velocity v {unit}.", "m/s")
+    net_inflow_ratio: NullableFloats = Field(description="(V_c + v)/v_h [-], Eq. (2.7.64).")
+    flight_state: str | None | list[str | None] = Field(description="Flight state of the descent [-].")
+    momentum_valid: bool | None | list[bool | None] = Field(description="Whether momentum theory holds there [-].")
+    equilibrium_station: NullableFloats = Field(description="x_e where the in-plane force vanishes [-] (Fig. 2.22).")
     stall_station: NullableFloats = Field(
         description="x_s inboard of which the blade is stalled [-]; null without stall_angle."
     )
-    stalled_fraction: FloatOrList = Field(description="Stalled part of the blade span [-].")
-    driving_fraction: FloatOrList = Field(description="Driving region (accelerating torque), fraction of span [-].")
-    driven_fraction: FloatOrList = Field(description="Driven region (decelerating torque), fraction of span [-].")
-    sustainable: bool | list[bool] = Field(description="False when more than 40 % of the span is stalled [-].")
-    profile_drag_coefficient: FloatOrList | None = Field(
+    stalled_fraction: NullableFloats = Field(description="Stalled part of the blade span [-].")
+    driving_fraction: NullableFloats = Field(description="Driving region (accelerating torque), fraction of span [-].")
+    driven_fraction: NullableFloats = Field(description="Driven region (decelerating torque), fraction of span [-].")
+    sustainable: bool | None | list[bool | None] = Field(description="False when more than 40 % of the span is stalled [-].")
+    profile_drag_coefficient: NullableFloats = Field(
         description="C_d0 used [-] (method uniform; with bemt each station has its own C_d, see distribution)."
     )
     hover_induced_velocity: float = output("v_h at this weight {unit}.", "m/s")
