@@ -274,10 +274,9 @@ def vertical_climb(weight, radius: float, air_density: float, kappa: float, *, c
         result = climb.climb_power_bet(rotor, omega, air_density, weight, climb_rate, kappa)
         notes = with_airfoil({**_CLIMB_NOTES, "profile_power": "uniform-inflow BET at hover collective (notes "
                               "§2.2), constant in climb"}, rotor.airfoil)
-    else:
-        result = climb.climb_power(weight, radius, air_density, climb_rate, kappa, profile_power)
-        notes = {**_CLIMB_NOTES, "profile_power": "given constant"}
-    return Analysis(result, notes)
+        return Analysis(result, notes, tuple(mach_notes(rotor.airfoil, None, False, "uniform-inflow BET")))
+    result = climb.climb_power(weight, radius, air_density, climb_rate, kappa, profile_power)
+    return Analysis(result, {**_CLIMB_NOTES, "profile_power": "given constant"})
 
 
 @dataclass(frozen=True)
@@ -436,7 +435,7 @@ def bemt(rotor: Rotor, omega: float, air_density: float, *, climb_rate, collecti
             if name == "thrust":
                 ct = momentum.thrust_coefficient(ct, rotor.radius, omega, air_density)
             found = bemt_descent.bemt_descent_trim(rotor, omega, air_density, thrust_coefficient=ct,
-                                                   on_invalid="flag", **chosen)
+                                                   max_trim_iterations=TRIM_SOLVES, on_invalid="flag", **chosen)
             failures += [PointFailure("thrust" if name == "thrust" and p == "thrust_coefficient" else p, m, r, e)
                          for p, r, m, e in [(f.parameter, f.reason, f.invalid, f.error)
                                             for f in _failures(found.failures, index, count)]]
@@ -577,7 +576,8 @@ def partial_power(rotor: Rotor, omega: float, air_density: float, weight, *, pow
         "torque": "uniform-inflow BET, C_Q = lambda C_T + C_Q0 (notes Eq. 2.6.57)",
         "profile_drag": "C_d0 polynomial at the mean angle of attack 6 C_T/(sigma a)",
     }
-    return Analysis(result, with_airfoil(notes, rotor.airfoil), tuple(result.warnings))
+    warnings = tuple(result.warnings) + tuple(mach_notes(rotor.airfoil, None, False, "partial-power descent"))
+    return Analysis(result, with_airfoil(notes, rotor.airfoil), warnings)
 
 
 _AUTOROTATION_NOTES = {
@@ -629,7 +629,8 @@ def vertical_envelope(rotor: Rotor, omega: float, air_density: float, weight, cl
         "induced_velocity": induced_velocity_note(model),
         "blade_element": "uniform-inflow BET inverted for the collective at T = W (notes §2.2, §2.6)",
     }
-    return Analysis(result, with_airfoil(notes, rotor.airfoil), tuple(result.warnings), result.flight_state,
+    warnings = tuple(result.warnings) + tuple(mach_notes(rotor.airfoil, None, False, "the envelope's BET"))
+    return Analysis(result, with_airfoil(notes, rotor.airfoil), warnings, result.flight_state,
                     result.momentum_valid)
 
 
@@ -689,4 +690,5 @@ def optimum_hover_rotor(blade_count: int, radius: float, tip_speed: float, air_d
         "inflow": "uniform, momentum over the annulus from the root cut-out",
         "profile_drag": "C_d at the design angle, constant along the span",
     }
-    return Analysis(design, with_airfoil(notes, airfoil), tuple(design.warnings))
+    warnings = tuple(design.warnings) + tuple(mach_notes(airfoil, None, False, "the optimum-rotor design"))
+    return Analysis(design, with_airfoil(notes, airfoil), warnings)

@@ -79,7 +79,9 @@ def _momentum(body: MomentumRequest, sweep: bool, units: UnitSystem, rotors: Rot
         "branch": convert.labels(states.branch, sweep),
         "disk_area": found.quantities["disk_area"],
     }
-    answer = fill(MomentumResponse, (performance, states), sweep, **given, **_common(found, air))
+    points = np.size(performance.thrust)  # every axial state has an answer: no point lies outside validity
+    answer = fill(MomentumResponse, (performance, states), sweep, **given, **sweeps.screen(points, sweep).answer(),
+                  **_common(found, air))
     return convert.finish(MomentumResponse(**answer), units)
 
 
@@ -201,7 +203,9 @@ def _climb(body: ClimbRequest, sweep: bool, units: UnitSystem, rotors: RotorCach
     else:
         given = dict.fromkeys(("small_climb_rate", "relative_difference", "small_climb_valid"))
     ignored = [] if body.rotor is None else body.rotor.ignored_inputs()
-    answer = fill(ClimbResponse, result, sweep, hover_induced_velocity=hover, **given, **_common(found, air, ignored))
+    points = np.size(result.induced_velocity)  # every climb rate and excess power has an answer
+    answer = fill(ClimbResponse, result, sweep, hover_induced_velocity=hover, **given,
+                  **sweeps.screen(points, sweep).answer(), **_common(found, air, ignored))
     return convert.finish(ClimbResponse(**answer), units)
 
 

@@ -100,6 +100,7 @@ def _partial_power(body: PartialPowerRequest, units: UnitSystem, rotors: RotorCa
         PartialPowerResponse,
         result,
         False,
+        rpm=convert.omega(body.rotor) * 30.0 / np.pi,
         solutions=solutions,
         climb_rate_intervals=[list(i) for i in result.climb_rate_intervals],
         message=result.message,
@@ -193,10 +194,13 @@ def _envelope(body: EnvelopeRequest, units: UnitSystem, rotors: RotorCache) -> E
         body.climb_rate,
         body.induced_velocity_model,
     )
+    omega = convert.omega(body.rotor)
     answer = fill(
         EnvelopeResponse,
         found.result,
         True,
+        **sweeps.screen(np.size(found.flight_state), True).answer(),  # every climb rate has an answer
+        rpm=omega * 30.0 / np.pi,
         flight_state=convert.labels(found.flight_state, True),
         momentum_valid=convert.labels(found.momentum_valid, True),
         **_common(found, air, body.rotor.ignored_inputs()),

@@ -93,7 +93,7 @@ class MomentumRequest(ApiModel):
         return self
 
 
-class MomentumResponse(AnalysisResponse):
+class MomentumResponse(SweepValidity, AnalysisResponse):
     """Momentum-theory results; per-point fields are lists when any operating variable is a list."""
 
     thrust: FloatOrList = output("Thrust T {unit}.", "N")
@@ -261,7 +261,7 @@ class ClimbRequest(ApiModel):
         return self
 
 
-class ClimbResponse(AnalysisResponse):
+class ClimbResponse(SweepValidity, AnalysisResponse):
     """Power curve (climb_rate given) or climb rate from excess power (excess_power given); the fields of
     the other mode are null."""
 

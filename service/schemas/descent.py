@@ -96,6 +96,7 @@ class PartialPowerResponse(AnalysisResponse):
     hover_induced_velocity: float = output("v_h {unit}.", "m/s")
     power: float = output("Shaft power {unit}.", "W")
     hover_power: float = output("Power to hover at this weight {unit}.", "W")
+    rpm: float = output("Rotor speed in revolutions per minute, 30Ω/π {unit}.", "rpm", us_unit="rpm")
 
 
 class AutorotationRequest(ApiModel):
@@ -179,7 +180,7 @@ class EnvelopeRequest(ApiModel):
     atmosphere: AtmosphereSpec | None = Field(None, description="Air; ISA sea level when absent.")
 
 
-class EnvelopeResponse(AnalysisResponse):
+class EnvelopeResponse(SweepValidity, AnalysisResponse):
     """Arrays over the climb rates, ready to plot."""
 
     climb_rate: list[float] = output("V_c {unit}.", "m/s", us_unit="ft/min")
@@ -195,3 +196,4 @@ class EnvelopeResponse(AnalysisResponse):
     momentum_valid: list[bool] = Field(description="Whether momentum theory holds [-].")
     hover_induced_velocity: float = output("v_h {unit}.", "m/s")
     ct: float = Field(description="Thrust coefficient C_T [-].")
+    rpm: float = output("Rotor speed in revolutions per minute, 30Ω/π {unit}.", "rpm", us_unit="rpm")

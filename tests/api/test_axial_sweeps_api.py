@@ -210,3 +210,22 @@ async def test_ground_effect_height_below_range_is_a_null_point(client):
     assert body["errors"][0]["field"] == "height" and body["errors"][0]["value"] == 1.0
     assert body["thrust_ratio"][1] == pytest.approx(1 / (1 - 1 / 16), rel=1e-15)  # Cheeseman–Bennett at z = R
     assert_problem(await client.post("/v1/ground-effect", json={"radius": 5.0, "height": 1.0}), 422, "height")
+
+
+# --- autorotation ----------------------------------------------------------------------------------------------------
+
+
+async def test_autorotation_collective_without_equilibrium_is_a_null_point(client):
+    rotor = {**ROTOR, "root_cutout": 0.5}
+    body = await post(client, "/v1/autorotation", rotor=rotor, collective=[-12.0, 0.0, 4.0], weight=70_000.0)
+    assert body["valid"] == [True, False, True] and body["descent_rate"][1] is None
+    (error,) = body["errors"]
+    assert (error["index"], error["field"], error["value"]) == (1, "collective", 0.0)
+    alone = assert_problem(await client.post("/v1/autorotation",
+                                             json={"rotor": rotor, "collective": 0.0, "weight": 70_000.0}),
+                           422, "collective")
+    assert alone["type"] == "/problems/no-solution" and alone["errors"][0]["reason"] == error["reason"]
+    for i in (0, 2):
+        point = await post(client, "/v1/autorotation", rotor=rotor, collective=[-12.0, 0.0, 4.0][i], weight=70_000.0)
+        assert body["descent_rate"][i] == pytest.approx(point["descent_rate"], rel=1e-12)
+        assert body["rpm"][i] == pytest.approx(30 * point["omega"] / math.pi, rel=1e-15)

@@ -89,8 +89,10 @@ CASES = [
         422,
         "rotor.twist",
     ),
-    ("negative collective in hover", B, with_(GOOD_BET, collective=-4.0), 422, "collective"),
-    ("negative climb in BET", B, with_(GOOD_BET, climb_rate=[-1.0]), 422, "climb_rate"),
+    # a negative collective in hover is the mirror image (200); in climb it is outside uniform-inflow BET
+    ("negative collective in climb", B, with_(GOOD_BET, collective=-4.0, climb_rate=2.0), 422, "collective"),
+    # a descent point is valid now; Betz's tip loss there is not
+    ("Betz tip loss in descent", B, with_(GOOD_BET, climb_rate=-1.0, tip_loss="betz"), 422, "tip_loss"),
     ("ct over limit", B, with_(GOOD_BET, collective=..., ct=0.5), 422, "ct"),
 ]
 
