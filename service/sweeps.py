@@ -208,7 +208,9 @@ class Screen:
         if not keep.all():
             array = np.where(keep, array, 0.0)
         items = convert.per_point(array, True, scale, name)
-        return self.spread(items if keep.all() else [v if k else None for v, k in zip(items, keep.tolist())])
+        if not keep.all():
+            items = [v if k else None for v, k in zip(items, keep.tolist(), strict=True)]
+        return self.spread(items)
 
     def rows(self, values, scale: float = 1.0, name: str = "result") -> Any:
         """Engine (points × stations) values at the computed points → the answer's per-point rows (one row for a

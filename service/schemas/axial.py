@@ -9,8 +9,8 @@ from pydantic_core import PydanticCustomError
 
 from rotor_engine.inflow.induced_velocity import InducedVelocityModelName
 
-from .airfoils import NamedAirfoils
 from ..sweeps import SweepValidity
+from .airfoils import NamedAirfoils
 from .base import output
 from .common import (
     MAX_TIP_SPEED,
@@ -372,7 +372,8 @@ class BemtResponse(SweepValidity, AnalysisResponse):
     climb_power: NullableFloats = output("Climb power T V_c {unit}.", "W")
     profile_power: NullableFloats = output("Profile power {unit}.", "W")
     figure_of_merit: NullableFloats = Field(
-        description="Ideal momentum power over shaft power [-] (the FM in hover; a mirrored hover point's is its mirror image's, with |C_T|); null in descent."
+        description="Ideal momentum power over shaft power [-] (the FM in hover; a mirrored hover point's is its "
+        "mirror image's, with |C_T|); null in descent."
     )
     induced_power_factor: NullableFloats = Field(
         description="κ = induced power over the ideal momentum induced power [-]; null in descent."

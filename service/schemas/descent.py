@@ -9,9 +9,9 @@ from pydantic_core import PydanticCustomError
 
 from rotor_engine.inflow.induced_velocity import InducedVelocityModelName
 
-from .airfoils import NamedAirfoils
 from ..sweeps import SweepValidity
-from .axial import INDUCED_VELOCITY_MODEL, FloatOrList, NullableFloats
+from .airfoils import NamedAirfoils
+from .axial import INDUCED_VELOCITY_MODEL, NullableFloats
 from .base import output
 from .common import AnalysisResponse, ApiModel, AtmosphereSpec, ResponseModel, RotorSpec, Weight, quantity, sweep
 
@@ -157,7 +157,9 @@ class AutorotationResponse(SweepValidity, AnalysisResponse):
     stalled_fraction: NullableFloats = Field(description="Stalled part of the blade span [-].")
     driving_fraction: NullableFloats = Field(description="Driving region (accelerating torque), fraction of span [-].")
     driven_fraction: NullableFloats = Field(description="Driven region (decelerating torque), fraction of span [-].")
-    sustainable: bool | None | list[bool | None] = Field(description="False when more than 40 % of the span is stalled [-].")
+    sustainable: bool | None | list[bool | None] = Field(
+        description="False when more than 40 % of the span is stalled [-]."
+    )
     profile_drag_coefficient: NullableFloats = Field(
         description="C_d0 used [-] (method uniform; with bemt each station has its own C_d, see distribution)."
     )

@@ -184,11 +184,31 @@ def test_stall_warning_when_mean_angle_exceeds_stall():
     assert any("stall" in w for w in r.warnings)
 
 
-def test_negative_collective_in_hover_is_outside_the_normal_working_state():
-    with pytest.raises(OutsideValidityError, match="C_T <= 0") as info:
-        uniform_inflow_bet(make_rotor(), OMEGA, RHO, collective=np.radians([5.0, -2.0, 0.0]))
+def test_negative_collective_in_hover_is_the_mirror_image_and_zero_is_profile_power_only():
+    # untwisted blade, symmetric constant-drag airfoil: -θ is the mirror image of +θ, bit for bit
+    r = uniform_inflow_bet(make_rotor(), OMEGA, RHO, collective=np.radians([5.0, -5.0, 0.0]))
+    assert r.thrust_coefficient[1] == -r.thrust_coefficient[0] and r.inflow_ratio[1] == -r.inflow_ratio[0]
+    assert r.power[1] == r.power[0]
+    tip_speed = OMEGA * RADIUS
+    assert r.thrust_coefficient[2] == 0.0
+    assert r.power[2] == pytest.approx(SIGMA * 0.01 / 8 * RHO * np.pi * RADIUS**2 * tip_speed**3, rel=1e-12)
+
+
+def test_betz_mirror_image_in_hover():
+    r = uniform_inflow_bet(make_rotor(), OMEGA, RHO, collective=np.radians([5.0, -5.0]), tip_loss="betz")
+    assert r.thrust_coefficient[1] == pytest.approx(-r.thrust_coefficient[0], rel=1e-12)
+    assert r.tip_loss_factor[1] == pytest.approx(r.tip_loss_factor[0], rel=1e-12)
+
+
+def test_negative_collective_in_climb_is_outside_the_normal_working_state():
+    with pytest.raises(OutsideValidityError, match="negative thrust in climb") as info:
+        uniform_inflow_bet(make_rotor(), OMEGA, RHO, collective=np.radians([5.0, -2.0, 3.0]), climb_rate=2.0)
     assert info.value.parameter == "collective"
-    assert info.value.indices == [1, 2]
+    assert info.value.indices == [1]
+    flagged = uniform_inflow_bet(make_rotor(), OMEGA, RHO, collective=np.radians([5.0, -2.0, 3.0]), climb_rate=2.0,
+                                 on_invalid="flag")
+    ((parameter, _, invalid, error),) = flagged.failures
+    assert parameter == "collective" and invalid.tolist() == [False, True, False] and error is OutsideValidityError
 
 
 def test_exactly_one_operating_variable():
