@@ -70,3 +70,11 @@ def test_density_alone_leaves_the_state_unknown_and_both_are_refused():
         atmosphere.from_density(1.0, temperature=288.15, speed_of_sound=340.0)
     with pytest.raises(OutsideValidityError, match="positive"):
         atmosphere.from_density(1.0, temperature=-1.0)
+
+
+def test_sutherland_viscosity_matches_the_icao_table():
+    # ICAO Doc 7488 / US Standard Atmosphere 1976: μ = 1.7894e-5 Pa s at 288.15 K, 1.4607e-5 m²/s kinematic
+    sea_level = atmosphere.isa(0.0, 0.0)
+    assert sea_level.dynamic_viscosity == pytest.approx(1.7894e-5, abs=5e-10)
+    assert sea_level.kinematic_viscosity == pytest.approx(1.4607e-5, abs=5e-10)
+    assert atmosphere.from_density(1.2).dynamic_viscosity is None  # no temperature, no viscosity

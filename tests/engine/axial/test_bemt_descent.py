@@ -381,3 +381,31 @@ def test_autorotation_without_profile_drag_has_no_solution():
     with pytest.raises(NoSolutionError, match="no power-off descent") as info:
         bemt_autorotation(rotor, RHO, WEIGHT, [0.0, 0.0])
     assert info.value.indices == [0, 1] and info.value.parameter == "collective"
+
+
+def test_descent_trim_reaches_the_target_and_matches_the_collective_solve():
+    from rotor_engine.axial.bemt_descent import bemt_descent_trim
+
+    rotor = Rotor(RADIUS, BLADES, Linear(CHORD, CHORD), linear_twist(math.radians(-8.0)), airfoil=LinearAirfoil(5.73))
+    solved = bemt_descent(rotor, OMEGA, 1.225, collective=np.radians([6.0, 9.0]), climb_rate=[-4.0, -14.0])
+    trimmed = bemt_descent_trim(rotor, OMEGA, 1.225, thrust_coefficient=solved.thrust_coefficient,
+                                climb_rate=[-4.0, -14.0])
+    assert np.degrees(trimmed.collective) == pytest.approx([6.0, 9.0], abs=1e-9)
+    assert trimmed.thrust_coefficient == pytest.approx(solved.thrust_coefficient, rel=1e-10)
+    with pytest.raises(NoSolutionError, match="out of reach"):
+        bemt_descent_trim(rotor, OMEGA, 1.225, thrust_coefficient=0.09, climb_rate=-4.0)
+    flagged = bemt_descent_trim(rotor, OMEGA, 1.225, thrust_coefficient=[0.004, 0.09], climb_rate=-4.0,
+                                on_invalid="flag")
+    ((parameter, _, invalid, error),) = flagged.failures
+    assert parameter == "thrust_coefficient" and invalid.tolist() == [False, True] and error is NoSolutionError
+
+
+def test_uniform_descent_trim_is_windmill_brake_momentum_in_deep_descent():
+    # x = V_c/v_h = -3: v/v_h = -x/2 - sqrt(x²/4 - 1) (Eq. 2.5.52); collective back through descent_bet
+    rotor = Rotor(RADIUS, BLADES, Linear(CHORD, CHORD), airfoil=LinearAirfoil(5.73))
+    ct = 0.004
+    v_h = OMEGA * RADIUS * math.sqrt(ct / 2)
+    trimmed = descent.descent_bet_trim(rotor, OMEGA, 1.225, thrust_coefficient=ct, climb_rate=-3.0 * v_h)
+    assert float(trimmed.induced_velocity) == pytest.approx(v_h * (1.5 - math.sqrt(1.25)), rel=1e-12)
+    back = descent.descent_bet(rotor, OMEGA, 1.225, collective=trimmed.collective, climb_rate=-3.0 * v_h)
+    assert float(back.thrust_coefficient) == pytest.approx(ct, rel=1e-10)
