@@ -226,6 +226,10 @@ def uniform_inflow(rotor: Rotor, omega: float, air_density: float, *, climb_rate
                 ct = ct / (air_density * rotor.disk_area * (omega * rotor.radius) ** 2)  # T/(ρA(ΩR)²)
             found = descent.descent_bet_trim(rotor, omega, air_density, thrust_coefficient=ct,
                                              climb_rate=climb[down_index], model=induced_velocity_model)
+            beyond = np.abs(found.collective) > blade_element.MAX_COLLECTIVE
+            if beyond.any():
+                failures += _failures([(name, blade_element.COLLECTIVE_BEYOND_LIMIT, beyond, OutsideValidityError)],
+                                      down_index, count)
         parts.append((down_index, found))
         states[down_index] = found.flight_state
         valid[down_index] = found.momentum_valid

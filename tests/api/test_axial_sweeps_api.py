@@ -156,6 +156,14 @@ async def test_bemt_unreachable_target_in_a_sweep_is_null_with_its_reason(client
     assert body["errors"][0]["field"] == "ct" and body["errors"][0]["value"] == 0.09
     assert_problem(await client.post("/v1/axial/bemt", json={"rotor": ROTOR, "ct": 0.09, "climb_rate": -5.0}),
                    422, "ct")
+    hover = await post(client, "/v1/axial/bemt", rotor=ROTOR, ct=[0.09, 0.004])  # the climb solver's trim
+    assert hover["valid"] == [False, True] and hover["errors"][0]["field"] == "ct"
+    assert hover["ct"][1] == pytest.approx(0.004, rel=1e-10)
+
+
+async def test_bet_trim_in_descent_beyond_the_collective_limit_is_a_null_point(client):
+    body = await post(client, "/v1/axial/blade-element", rotor=FLAT, ct=[0.004, 0.09], climb_rate=-5.0)
+    assert body["valid"] == [True, False] and body["errors"][0]["field"] == "ct"
 
 
 async def test_bemt_dimensional_loads_integrate_to_the_totals_and_reynolds_recomputes(client):
