@@ -24,7 +24,7 @@ from .http.routing import fastapi_route, operation_id
 from .rotor_cache import RotorCache
 from .routers import airfoils, axial, descent, design, dynamics, forward, forward_rotor, ground_effect, health, trim
 
-API_VERSION = "0.2.0"
+API_VERSION = "0.3.0"
 DESCRIPTION = """Rotor performance over HTTP: momentum and blade element analyses of rotors in axial flight,
 following P. P. Friedmann's AE 545 notes, *Aeromechanics of Rotary Wing Vehicles*.
 

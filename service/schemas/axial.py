@@ -11,7 +11,7 @@ from rotor_engine.inflow.induced_velocity import InducedVelocityModelName
 
 from ..sweeps import SweepValidity
 from .airfoils import NamedAirfoils
-from .base import output
+from .base import control_angle, output
 from .common import (
     MAX_TIP_SPEED,
     MIN_TIP_SPEED,
@@ -34,14 +34,7 @@ ClimbRate = sweep(
     unit="m/s",
     example="500 ft/min",
 )
-Collective = sweep(
-    "Collective pitch θ_0.75, the blade pitch at 0.75R [deg]; a number or a list (sweep).",
-    ge=-30,
-    le=45,
-    optional=True,
-    unit="deg",
-    example="0.1 rad",
-)
+Collective = control_angle("Collective pitch θ_0.75, the blade pitch at 0.75R", optional=True, example="0.1 rad")
 OptionalThrust = sweep(THRUST, ge=0.01, le=1e7, optional=True, unit="N", example="16000 lbf")
 #: Smallest thrust coefficient accepted [-]: below it the trim stops at its absolute resolution (about 1e-19) and
 #: the induced-power factor, C_Pi/(C_T λ_i), grows without bound (5e-324 gave 7.8e23, "converged").

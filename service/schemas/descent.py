@@ -12,12 +12,10 @@ from rotor_engine.inflow.induced_velocity import InducedVelocityModelName
 from ..sweeps import SweepValidity
 from .airfoils import NamedAirfoils
 from .axial import INDUCED_VELOCITY_MODEL, NullableFloats
-from .base import output
+from .base import control_angle, output
 from .common import AnalysisResponse, ApiModel, AtmosphereSpec, ResponseModel, RotorSpec, Weight, quantity, sweep
 
-AutorotationCollective = sweep(
-    "Collective pitch at 0.75R [deg]; a number or a list (sweep).", ge=-15, le=30, unit="deg", example="0.05 rad"
-)
+AutorotationCollective = control_angle("Collective pitch at 0.75R", example="0.05 rad")
 EnvelopeClimbRates = sweep(
     "Axial velocities V_c [m/s] to evaluate (signed); default 201 points from -4 v_h to +3 v_h.",
     ge=-200,

@@ -21,6 +21,9 @@ ENDPOINTS = {
                           ("collective", "theta_1c", "theta_1s")),
     "/v1/dynamics/flap": ({"rotor": ROTOR, "collective": 8.0, "inflow_ratio": 0.05},
                           ("collective", "theta_1c", "theta_1s")),
+    "/v1/axial/blade-element": ({"rotor": ROTOR, "collective": 6.0}, ("collective",)),
+    "/v1/axial/bemt": ({"rotor": ROTOR, "collective": 6.0}, ("collective",)),
+    "/v1/autorotation": ({"rotor": ROTOR, "weight": 20_000, "collective": 2.0}, ("collective",)),
     "/v1/stability/flap-lag": ({"lock_number": 5.0, "solidity": 0.05, "flap_frequency": 1.15, "lag_frequency": 1.4,
                                 "structural_coupling": 0.0, "collective": 10.0}, ("collective",)),
 }
@@ -53,7 +56,9 @@ async def test_the_openapi_document_gives_every_control_field_the_same_range(cli
     document = (await client.get("/openapi.json")).json()
     schemas = document["components"]["schemas"]
     names = {"ForwardRotorRequest": ("collective", "theta_1c", "theta_1s"),
-             "FlapRequest": ("collective", "theta_1c", "theta_1s"), "FlapLagRequest": ("collective",)}
+             "FlapRequest": ("collective", "theta_1c", "theta_1s"), "FlapLagRequest": ("collective",),
+             "BladeElementRequest": ("collective",), "BemtRequest": ("collective",),
+             "AutorotationRequest": ("collective",)}
     for schema, fields in names.items():
         for field in fields:
             number = schemas[schema]["properties"][field]["anyOf"][0]["anyOf"][0]
