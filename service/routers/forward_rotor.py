@@ -10,6 +10,7 @@ import numpy as np
 import scipy.optimize
 from fastapi import Query, Request
 
+from rotor_engine.airfoils import mach_warning
 from rotor_engine.dynamics import flap
 from rotor_engine.errors import ConvergenceError, OutsideValidityError, RotorEngineError
 from rotor_engine.forward import bet, closed_form, trim
@@ -120,6 +121,13 @@ def stall_angle(rotor: Rotor) -> float:
     return getattr(rotor.airfoil, "stall_angle", None) or closed_form.DEFAULT_STALL_ANGLE
 
 
+def table_warnings(method: str, airfoil, air) -> list[str]:
+    """The warning for a Mach-dependent airfoil that the numerical model reads without a speed of sound (the closed
+    forms take the linear model's constants only)."""
+    warning = mach_warning(airfoil, air.speed_of_sound) if method == "numerical" else None
+    return [] if warning is None else [warning]
+
+
 def tip_mach(tip_speed: float, air) -> float | None:
     """ΩR/c, when the air gives a speed of sound."""
     return None if air.speed_of_sound is None else tip_speed / air.speed_of_sound
@@ -177,7 +185,8 @@ def _forward_rotor(body: ForwardRotorRequest, points: int, sweep: bool, units: U
             "converged": screen.labels(found.converged),
             "iterations": found.iterations,
             "flags": list(found.result.warnings),
-            "warnings": warnings(found.result.warnings + found.inflow_warnings),
+            "warnings": warnings(found.result.warnings + found.inflow_warnings)
+            + table_warnings(body.method, rotor.airfoil, air),
         }
     else:  # no valid point: nothing to compute
         computed = _null_fields(screen)

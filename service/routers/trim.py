@@ -30,6 +30,7 @@ from .forward_rotor import (
     flap_values,
     model_notes,
     stall_angle,
+    table_warnings,
     tip_mach,
     warnings,
 )
@@ -89,7 +90,8 @@ def _trim(body: TrimRequest, points: int, sweep: bool, units: UnitSystem, rotors
             iterations=screen.spread([row["iterations"] for row in rows]),
             converged=screen.spread([row["converged"] for row in rows]),
             flags=screen.spread([row["flags"] for row in rows]),
-            warnings=warnings(code for row in rows for code in row["flags"]),
+            warnings=warnings(code for row in rows for code in row["flags"])
+            + table_warnings(body.method, rotor.airfoil, air),
             models=_models(body, rotor, spec),
             atmosphere=convert.atmosphere_out(air),
             weight=spec.gross_weight,

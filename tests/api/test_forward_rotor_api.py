@@ -13,6 +13,7 @@ import math
 
 import pytest
 
+from service.examples import C81_TEXT
 from tests.api.conftest import assert_problem
 
 pytestmark = pytest.mark.anyio
@@ -279,3 +280,15 @@ async def test_the_retreating_tip_angle_is_null_where_undefined(client):
     assert r.status_code == 200, r.text
     angles = r.json()["retreating_tip_angle_of_attack"]
     assert angles[0] is not None and angles[1] is None  # U_T = 1 − μ = 0 at the retreating tip
+
+
+@pytest.mark.parametrize(("airfoil", "atmosphere", "warned"), [
+    ({"c81": C81_TEXT}, {"density": RHO}, True),  # a Mach-dependent table without a speed of sound
+    ({"c81": C81_TEXT}, {"altitude": 0.0}, False),
+    ({"c81": C81_TEXT}, {"density": RHO, "temperature": 288.15}, False),
+    (ROTOR["airfoil"], {"density": RHO}, False),  # the linear model has no Mach dependence
+])
+async def test_a_mach_dependent_table_read_without_a_speed_of_sound_is_warned(client, airfoil, atmosphere, warned):
+    body = {**CASE, **NUMERICAL_LIMIT, "rotor": {**ROTOR, "airfoil": airfoil}, "atmosphere": atmosphere}
+    answer = (await client.post(PATH, json=body)).json()
+    assert any("lowest Mach number" in text for text in answer["warnings"]) is warned, answer["warnings"]

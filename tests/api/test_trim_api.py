@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 import scipy.optimize
 
+from service.examples import C81_TEXT
 from tests.api.conftest import assert_problem
 
 pytestmark = pytest.mark.anyio
@@ -224,3 +225,12 @@ async def test_a_sweep_without_a_valid_point_answers_nulls(client):
     assert r.status_code == 200, r.text
     body = r.json()
     assert body["valid"] == [False, False] and body["collective"] == [None, None] and body["residuals"] == [None, None]
+
+
+async def test_the_numerical_trim_warns_of_a_mach_dependent_table_read_without_a_speed_of_sound(client):
+    helicopter = {**TUM, "main_rotor": {**MAIN_ROTOR, "airfoil": {"c81": C81_TEXT}}}
+    bodies = [{"helicopter": helicopter, "speed": 40.0, "method": "numerical", "atmosphere": air}
+              for air in (AIR, {"altitude": 0.0})]
+    density_only, standard = [(await client.post(PATH, json=body)).json() for body in bodies]
+    assert any("lowest Mach number" in text for text in density_only["warnings"]), density_only
+    assert not any("lowest Mach number" in text for text in standard["warnings"]), standard["warnings"]
