@@ -46,9 +46,9 @@ from rotor_engine.errors import (
     require,
 )
 from rotor_engine.inflow.momentum import dimensional_totals, momentum_inflow_ratio
-from rotor_engine.inflow.tip_loss import TIP_LOSS_MODELS, AnnulusTipLoss, combined_loss, root_loss_coefficient
+from rotor_engine.inflow.tip_loss import FLOOR, TIP_LOSS_MODELS, AnnulusTipLoss, combined_loss, root_loss_coefficient
 from rotor_engine.numerics.grids import STATION_SPACINGS as STATION_SPACINGS  # the options of bemt(), named here too
-from rotor_engine.numerics.grids import StationSpacing, is_count, per_rotor, station_grid
+from rotor_engine.numerics.grids import MIN_STATIONS, StationSpacing, is_count, per_rotor, station_grid
 from rotor_engine.numerics.roots import illinois, rtsafe
 from rotor_engine.rotor import Rotor
 
@@ -622,6 +622,205 @@ def _result(s: _Setup, raw, air_density, on_failure) -> BemtResult:
     )
 
 
+@dataclass(frozen=True)
+class _PointPath:
+    """What one operating point's solve needs from the rotor and options, each (1, n); kept with the rotor
+    (internal). The fast path of :func:`bemt` for a single point of a plain linear airfoil with Prandtl tip loss
+    only, where every station is pitched up (θx > 0) and C = σa/16 − Fλ_c/2 stays positive."""
+
+    stations: _Stations
+    x: np.ndarray
+    weight: np.ndarray  # (1, n) view, as the result's stations carry it
+    sigma: np.ndarray
+    twist: np.ndarray
+    twist_reference: object
+    neg_k: np.ndarray  # −(b/2)(1 − x): exp(−k/λ) = exp(neg_k/λ), exactly
+    sa16: np.ndarray
+    sa16_squared: np.ndarray
+    sa8: np.ndarray
+    half_sigma_x2: np.ndarray
+    half_sigma_x3: np.ndarray
+    least_collective: float  # above it θ(x)x > 0 at every station [rad]
+    least_sa16: float  # min σa/16: C ≥ σa/32 > 0 at every F in [0, 1] while λ_c is below it [-]
+    stall: float | None
+    drag: tuple
+
+
+#: Margin [rad] by which a collective must clear :attr:`_PointPath.least_collective` for the fast path.
+_PITCH_MARGIN = 1e-9
+
+
+def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
+    st = per_rotor(rotor, ("bemt", stations, spacing, "prandtl", False),
+                   lambda: _stations(rotor, stations, spacing, "prandtl", False))
+    airfoil = rotor.airfoil
+    if not (st.closed_form and type(airfoil).drag_coefficient is LinearAirfoil.drag_coefficient
+            and np.ndim(st.twist_reference) == 0 and np.min(st.k_tip) > 1e-8 and np.min(st.sa16) > 1e3 * _TINY):
+        return None
+    row = {name: np.array(value)[None] for name, value in dict(
+        x=st.x, sigma=st.sigma, twist=st.twist, neg_k=-st.k_tip, sa16=st.sa16, sa16_squared=st.sa16_squared,
+        sa8=st.sa8, half_sigma_x2=st.half_sigma_x2, half_sigma_x3=st.half_sigma_x3).items()}
+    for array in row.values():
+        array.flags.writeable = False
+    least = float(np.max(float(st.twist_reference) - st.twist))
+    weight = st.weight[None]
+    return _PointPath(stations=st, weight=weight, twist_reference=float(st.twist_reference),
+                      least_collective=least + _PITCH_MARGIN, least_sa16=float(np.min(st.sa16)),
+                      stall=getattr(airfoil, "stall_angle", None), drag=tuple(airfoil.drag_coefficients), **row)
+
+
+_NO_PATH = object()
+
+
+def _cached_point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
+    path = per_rotor(rotor, ("bemt point", stations, spacing), lambda: _point_path(rotor, stations, spacing) or _NO_PATH)
+    return None if path is _NO_PATH else path
+
+
+def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: float, max_iterations: int):
+    """λ of one point on the fast path: :func:`_solve_closed_form`'s arithmetic, operation for operation, on
+    (1, n) arrays with everything that the checks of :func:`_point_path` make an identity left out (|λ| = λ,
+    max(θx, 0) = θx, C > 0). Returns λ, θ, θx, converged, iterations (internal)."""
+    work = _workspace(p.x.shape)
+    theta = collective + p.twist
+    theta -= p.twist_reference  # θ(x) = θ_0.75 + twist(x) − twist(0.75)
+    thx = np.multiply(theta, p.x)
+    b = np.multiply(p.sa8, thx)  # σaθx/8, θx > 0
+    climb = lam_c != 0.0
+    # the start: F = 1, the notes' Eq. (2.5.38)
+    if climb:
+        c0 = lam_c * -0.5 + p.sa16
+        c0_squared = np.multiply(c0, c0)
+    else:
+        c0, c0_squared = p.sa16, p.sa16_squared
+    lam = np.add(b, c0_squared)
+    np.sqrt(lam, lam)
+    lam += c0
+    np.divide(b, lam, lam)
+    sa16, sa16_squared, neg_k = p.sa16, p.sa16_squared, p.neg_k
+    m, q, e, F, root, dF = work["m"], work["q"], work["e"], work["F"], work["root"], work["dF"]
+    cw, c2w, sw, fixed, dlam, gap_out = work["c"], work["c2"], work["s"], work["fixed"], work["dlam"], work["gap"]
+
+    def gap(lam):  # λ − G(F(λ)) and its slope floored at 0.1, as _solve_closed_form's gap
+        np.maximum(lam, FLOOR, m)  # |λ| floored, λ ≥ 0 in the bracket
+        np.divide(neg_k, m, q)  # −f
+        np.exp(q, e)
+        np.arccos(e, F)
+        np.multiply(F, 2.0 / np.pi, F)  # §2.4, Prandtl
+        np.multiply(e, e, root)
+        np.subtract(1.0, root, root)
+        np.maximum(root, FLOOR, root)
+        np.sqrt(root, root)
+        np.multiply(root, m, root)
+        np.multiply(e, q, dF)
+        np.divide(dF, root, dF)
+        np.multiply(dF, 2.0 / np.pi, dF)  # dF/dλ = −(2/π) e f/(λ√(1 − e^{−2f}))
+        if climb:
+            c = np.multiply(F, lam_c, cw)
+            c *= -0.5
+            c += sa16
+            c_squared = np.multiply(c, c, c2w)
+        else:
+            c, c_squared = sa16, sa16_squared
+        s = np.multiply(F, b, sw)
+        s += c_squared
+        np.sqrt(s, s)
+        np.add(s, c, fixed)
+        np.divide(b, fixed, fixed)  # Eq. (2.5.38), C > 0
+        if climb:
+            np.subtract(fixed, lam_c, dlam)
+            np.multiply(dlam, fixed, dlam)
+        else:
+            np.multiply(fixed, fixed, dlam)
+        np.divide(dlam, s, dlam)  # s ≥ C ≥ min σa/16 > the floor
+        np.multiply(dlam, -0.5, dlam)
+        difference = np.subtract(lam, fixed, gap_out)
+        np.multiply(dlam, dF, dlam)
+        np.subtract(1.0, dlam, dlam)
+        np.maximum(dlam, 0.1, dlam)
+        return difference, dlam
+
+    if climb:
+        lower, upper = np.minimum(thx, lam_c), np.maximum(thx, lam_c)
+    else:
+        lower, upper = np.zeros(thx.shape), thx.copy()
+    root_ = rtsafe(gap, lam, lower, upper, xtol=tolerance, max_iterations=max_iterations, together=1)
+    return root_.x, theta, bool(root_.converged[0, 0]), root_.iterations
+
+
+def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_rate: float, stations: int, spacing,
+                tolerance: float, max_iterations: int, on_failure) -> BemtResult | None:
+    """One operating point on the fast path, or None where it does not apply (the general path then answers the
+    same call). Same answers as :func:`_solve` and :func:`_result`, bit for bit (internal)."""
+    p = _cached_point_path(rotor, stations, spacing)
+    if p is None or not collective > p.least_collective:
+        return None
+    tip_speed = conditions.omega * rotor.radius
+    lam_c = climb_rate / tip_speed
+    if not lam_c <= p.least_sa16:  # so C = σa/16 − Fλ_c/2 ≥ σa/32 > 0 whatever F
+        return None
+    lam, theta, converged, iterations = _solve_point(p, collective, lam_c, tolerance, max_iterations)
+    st = p.stations
+    x, w = p.x, st.weight
+    m = np.maximum(lam, FLOOR)  # F at the answer, as combined_loss computes it (λ ≥ 0)
+    np.divide(p.neg_k, m, m)
+    np.exp(m, m)
+    F = np.arccos(m, m)
+    F *= 2.0 / np.pi
+    phi = lam / x  # small-angle inflow angle, §2.5
+    alpha = theta - phi
+    cl = rotor.airfoil.lift_curve_slope * alpha  # Eq. (2.1.4)
+    d0, d1, d2 = p.drag
+    cd = d0 + d1 * alpha + d2 * (alpha * alpha)  # Eq. (2.1.6)
+    dct = p.half_sigma_x2 * cl  # dC_T/dx, Eq. (2.5.35)
+    dcq0 = p.half_sigma_x3 * cd
+    dcq = dct * lam + dcq0
+    lam_i = lam - lam_c if lam_c != 0.0 else lam
+    momentum = 4.0 * F * lam
+    momentum *= lam_i
+    momentum *= x
+    residual = np.max(np.abs(np.subtract(dct, momentum, momentum), momentum), axis=1)  # Eq. (2.5.37)
+    stalled = alpha > p.stall if p.stall is not None else np.zeros(lam.shape, dtype=bool)
+    ct, cq, cpi, cp0 = dct @ w, dcq @ w, (lam_i * dct) @ w, dcq0 @ w
+    ct_, cq_, cpi_, cp0_ = float(ct[0]), float(cq[0]), float(cpi[0]), float(cp0[0])
+    if not (converged and ct_ > 0.0 and cq_ > 0.0) or np.count_nonzero(stalled):  # a flag, an error or a warning: as _result
+        s = _Setup(rotor=rotor, stations=st, tip_speed=tip_speed, speed_of_sound=None, tolerance=tolerance,
+                   max_iterations=max_iterations, tip_loss_name="prandtl")
+        g = _Grid(x=x, sigma=p.sigma, theta=theta, lc=None if lam_c == 0.0 else np.full(lam.shape, lam_c),
+                  k_tip=None, k_root=None)
+        raw = dict(collective=np.array([collective]), lam_c=np.array([lam_c]), grid=g, lam=lam, F=F, phi=phi,
+                   alpha=alpha, mach=None, cl=cl, cd=cd, dct=dct, dcq=dcq, ct=ct, cq=cq, cpi=cpi, cp0=cp0,
+                   residual=residual, converged=np.array([converged]), iterations=iterations, stalled=stalled,
+                   outside=None)
+        return _result(s, raw, conditions.air_density, on_failure)
+    lam_mom = 0.5 * lam_c + math.sqrt(0.25 * lam_c * lam_c + 0.5 * ct_)  # Eq. (2.3.33) solved for λ
+    cp_ideal = ct_ * lam_mom
+    ideal_induced = ct_ * (0.5 * ct_ / lam_mom)
+    kappa = cpi_ / ideal_induced if ideal_induced > 0.0 else math.nan
+    cpc = lam_c * ct_
+    radius, rho = rotor.radius, conditions.air_density
+    dynamic = rho * (math.pi * radius**2) * tip_speed**2  # ρA(ΩR)², as dimensional_totals
+    power_scale = dynamic * tip_speed
+    x0 = rotor.root_cutout
+    inflow = 2.0 * float(((lam * x) @ w)[0]) / (1.0 - x0**2)
+    values = np.array([collective, lam_c, ct_, cq_, cpi_, cpc, cp0_, cp_ideal, cp_ideal / cq_, kappa, inflow,
+                       ct_ / st.solidity, ct_ * dynamic, cq_ * dynamic * radius, cq_ * power_scale,
+                       cpi_ * power_scale, cpc * power_scale, cp0_ * power_scale])
+    one = [values[i:i + 1] for i in range(values.size)]
+    stations_ = BemtStations(x=x, weight=p.weight, pitch=theta, local_solidity=p.sigma, inflow_ratio=lam,
+                             inflow_angle=phi, angle_of_attack=alpha, lift_coefficient=cl, drag_coefficient=cd,
+                             tip_loss_factor=F, dct_dx=dct, dcq_dx=dcq, stalled=stalled, mach_number=None)
+    return BemtResult(
+        collective=one[0], climb_inflow_ratio=one[1], thrust_coefficient=one[2], torque_coefficient=one[3],
+        power_coefficient=one[3], induced_power_coefficient=one[4], climb_power_coefficient=one[5],
+        profile_power_coefficient=one[6], ideal_power_coefficient=one[7], figure_of_merit=one[8],
+        induced_power_factor=one[9], inflow_ratio=one[10], ct_over_sigma=one[11], thrust=one[12], torque=one[13],
+        power=one[14], induced_power=one[15], climb_power=one[16], profile_power=one[17],
+        converged=np.ones(1, dtype=bool), iterations=iterations, residual=residual, stations=stations_,
+        solidity=st.solidity, solver="closed_form", tip_loss="prandtl", warnings=(),
+    )
+
+
 def _operating_points(first, name, climb_rate, tip_speed):
     if isinstance(first, float | int) and isinstance(climb_rate, float | int):  # one point (np.float64 is a float)
         first, climb_rate = float(first), float(climb_rate)
@@ -721,6 +920,15 @@ def bemt(
     """
     check_failure_mode(on_failure)
     conditions = as_conditions(conditions, air_density, speed_of_sound)
+    if (type(collective) is float and type(climb_rate) in (float, int) and type(stations) is int
+            and tip_loss == "prandtl" and not root_loss and conditions.speed_of_sound is None
+            and conditions.omega is not None and math.isfinite(collective) and 0.0 <= climb_rate < math.inf
+            and stations >= MIN_STATIONS and spacing in STATION_SPACINGS and type(tolerance) is float
+            and 0.0 < tolerance < math.inf and type(max_iterations) is int and max_iterations >= 1):
+        result = _bemt_point(rotor, conditions, collective, float(climb_rate), stations, spacing, tolerance,
+                             max_iterations, on_failure)  # one point: the fast path, the same answer
+        if result is not None:
+            return result
     s = _setup(rotor, conditions, stations, spacing, tip_loss, root_loss, tolerance, max_iterations)
     collective, lam_c = _operating_points(collective, "collective", climb_rate, s.tip_speed)
     return _result(s, _solve(s, collective, lam_c), conditions.air_density, on_failure)

@@ -228,6 +228,14 @@ def bisect(f: Callable, lower, upper, *, f_lower=None, rtol: float | None = None
                       converged=converged, iterations=iterations)
 
 
+def _narrow(gap, x, lower, upper, below, above) -> None:
+    """rtsafe's bracket update: ``lower`` moves to x where g(x) < 0 (by its sign bit), ``upper`` elsewhere."""
+    np.signbit(gap, below)
+    np.copyto(lower, x, where=below)
+    np.logical_not(below, above)
+    np.copyto(upper, x, where=above)
+
+
 def rtsafe(fdf: Callable, x, lower, upper, *, xtol: float, max_iterations: int,
            together: Together = None) -> RootResult:
     """Roots of g by Newton's method safeguarded by bisection (rtsafe), from ``x`` inside [lower, upper].
@@ -239,6 +247,8 @@ def rtsafe(fdf: Callable, x, lower, upper, *, xtol: float, max_iterations: int,
     overwritten. The answer is the last step's end; ``f_x`` is not evaluated (None).
     """
     x = np.array(x, dtype=float)
+    if x.size <= SMALL and _group_shape(x.shape, together) in ((), (1,) * x.ndim):
+        return _rtsafe_one_group(fdf, x, lower, upper, xtol, max_iterations)
     spare, middle = np.empty_like(x), np.empty_like(x)
     below, above, leaves = np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool)
     older = upper - lower  # |step| two iterations back (rtsafe's dxold), the bracket width to start
@@ -248,10 +258,7 @@ def rtsafe(fdf: Callable, x, lower, upper, *, xtol: float, max_iterations: int,
     iterations = 0
     for iterations in range(1, max_iterations + 1):
         gap, slope = fdf(x)
-        np.signbit(gap, below)
-        np.copyto(lower, x, where=below)
-        np.logical_not(below, above)
-        np.copyto(upper, x, where=above)
+        _narrow(gap, x, lower, upper, below, above)
         gap /= slope  # Newton step ...
         new = np.subtract(x, gap, spare)
         np.abs(gap, gap)
@@ -282,3 +289,44 @@ def rtsafe(fdf: Callable, x, lower, upper, *, xtol: float, max_iterations: int,
             break
     return RootResult(x=x, f_x=None, residual=None, bracket=(lower, upper),
                       converged=np.array(np.broadcast_to(done, x.shape)), iterations=iterations)
+
+
+#: Largest array that :func:`rtsafe` solves as one group by :func:`_rtsafe_one_group` (a single point's stations).
+SMALL = 512
+
+
+def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iterations: int) -> RootResult:
+    """:func:`rtsafe` for a small array that converges as one group (a single operating point's stations).
+
+    The same method with fewer array operations, which for a few dozen elements cost more than their arithmetic:
+    no per-element convergence flags, and the step that the convergence test measures is the Newton step |g/g'|
+    itself where no element bisected (|x_new − x| otherwise), so a step is taken and measured once.
+    """
+    spare, fresh = np.empty_like(x), np.empty_like(x)
+    below, above, leaves = np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool)
+    older = upper - lower  # |step| two iterations back, the bracket width to start
+    old = older.copy()
+    done = False
+    iterations = 0
+    for iterations in range(1, max_iterations + 1):
+        gap, slope = fdf(x)
+        _narrow(gap, x, lower, upper, below, above)
+        gap /= slope  # Newton step ...
+        new = np.subtract(x, gap, spare)
+        step = np.abs(gap, fresh)
+        older *= 0.5
+        np.greater(step, older, leaves)
+        leaves |= np.less(new, lower, below)
+        leaves |= np.greater(new, upper, below)
+        if np.count_nonzero(leaves):  # ... or bisection where it leaves the bracket or does not halve in two steps
+            middle = np.add(lower, upper)
+            middle *= 0.5
+            np.copyto(new, middle, where=leaves)
+            np.abs(np.subtract(new, x, step), step)
+        old, older, fresh = step, old, older
+        x, spare = new, x
+        if np.count_nonzero(np.less_equal(step, xtol, below)) == step.size:  # every step within it (NaN is not)
+            done = True
+            break
+    return RootResult(x=x, f_x=None, residual=None, bracket=(lower, upper),
+                      converged=np.full(x.shape, done), iterations=iterations)
