@@ -22,6 +22,13 @@ single-point ratio, per point too, with one Conditions object as a service reque
 best of ``--repeats`` runs, in wall-clock time and, for the single point, in the process's CPU time too (the
 ratio a shared machine's other load does not move).
 
+Forward flight (issue 14, ``FORWARD_CASE``): our numerical blade element model ``forward_rotor`` at one point
+(μ = 0.3, prescribed uniform inflow, flap equilibrium solved: 72 ψ × 24 x with periodic flapping H = 12, and on
+the peer's two grids with harmonic flapping) beside dynbem's Pitt–Peters model, whose ``compute_forces`` returns
+the loads at a given inflow state (and that state's rate) on its radial × azimuth grid (20 × 36 and 40 × 72): it
+solves no flap equilibrium and no inflow, so its time is a floor for one load evaluation, not a like-for-like
+solve. Its cyclic inputs are left at zero.
+
 The C_T agreement is a model comparison, not a convergence check: ours is the notes' small-angle BEMT
 (φ = λ/x, dT ∝ C_l x², no swirl), dynbem uses φ = atan2(v_a, v_t), dT ∝ (C_l cos φ − C_d sin φ)(v_a² + v_t²),
 sin φ in the tip-loss exponent and a swirl factor a′, so a few per cent apart is expected (measured: ours
@@ -50,6 +57,14 @@ CASE = {
     "blades": 4, "radius": 8.0, "chord": 0.6283, "twist_deg": -8.0, "stations": 50,
     "lift_slope": 5.73, "cd0": 0.0081, "stall_deg": 25.0,
     "tip_speed": 200.0, "density": 1.225, "collective_deg": [2.0, 12.0],
+}
+#: Forward flight (issue 14): benchmarks/forward_bet.py's rotor (σ = 0.08, −8° twist, C_l = 5.73α, C_d = 0.01) at
+#: μ = 0.3 with a prescribed uniform inflow λ = 0.03 in a level hub plane. The peer's grids are radial × azimuth.
+FORWARD_CASE = {
+    "blades": 4, "radius": 5.5, "solidity": 0.08, "twist_deg": -8.0, "lift_slope": 5.73, "cd0": 0.01,
+    "stall_deg": 25.0, "tip_speed": 210.0, "density": 1.225, "advance_ratio": 0.3, "collective_deg": 8.0,
+    "theta_1c_deg": 1.0, "theta_1s_deg": -4.0, "inflow_ratio": 0.03, "lock_number": 8.0,
+    "peer_grids": [[20, 36], [40, 72]],
 }
 
 
@@ -93,9 +108,10 @@ def ensure_peer(venv: Path, version: str, timeout: float = 600.0) -> tuple[str |
         return None, f"{type(exc).__name__}: {exc}"
 
 
-def run_peer(python: str, case: dict, points: int, repeats: int, timeout: float = 600.0) -> dict:
+def run_peer(python: str, case: dict, points: int, repeats: int, timeout: float = 600.0,
+             forward: dict | None = None) -> dict:
     """Run the peer in the throwaway venv (this file's ``--worker`` mode); its JSON answer, or {'error': ...}."""
-    request = json.dumps({"case": case, "points": points, "repeats": repeats})
+    request = json.dumps({"case": case, "points": points, "repeats": repeats, "forward": forward})
     try:
         result = subprocess.run([python, str(Path(__file__).resolve()), "--worker"], input=request,
                                 capture_output=True, text=True, timeout=timeout,
@@ -148,7 +164,46 @@ def _worker() -> None:
         "per_point_cpu_s": best_cpu / len(inputs),
         "ct": [float(-r.F_world[2]) / scale for r in results],  # NED: thrust up is F_z < 0
         "cq": [float(r.Q_spin) / (scale * radius) for r in results],
+        "forward": _worker_forward(dynbem, request["forward"], repeats) if request.get("forward") else None,
     }))
+
+
+def _worker_forward(dynbem, case: dict, repeats: int) -> list[dict]:
+    """dynbem's Pitt–Peters model in forward flight, one ``compute_forces`` call per grid: the loads at a given
+    inflow state (λ_0 = the case's inflow, no harmonics) with the blade's pitch as given. It solves neither the
+    inflow (a dynamic-inflow model returns the state's rate instead) nor any flap equilibrium."""
+    import numpy as np
+
+    radius = case["radius"]
+    chord = case["solidity"] * math.pi * radius / case["blades"]
+    twist = case["twist_deg"]
+    airfoil = dynbem.LinearPolarParameters(CL0=0.0, CL_alpha_per_rad=case["lift_slope"], CD0=case["cd0"],
+                                           alpha_stall_deg=case["stall_deg"])
+    omega = case["tip_speed"] / radius
+    speed = case["advance_ratio"] * case["tip_speed"]
+    timings = []
+    for radial, azimuths in case["peer_grids"]:
+        blade = dynbem.BladeGeometry(case["blades"], radius, 0.0, chord, twist_deg=0.0, n_elements=radial,
+                                     r_stations_m=[0.0, radius], chord_stations_m=[chord, chord],
+                                     twist_stations_deg=[-0.75 * twist, 0.25 * twist], tip_loss=False)
+        model = dynbem.create_aero(dynbem.RotorDefinition(blade=blade, airfoil=airfoil), "pitt_peters",
+                                   n_psi_elements=azimuths)
+        state = dynbem.PittPetersRotorState(case["inflow_ratio"], 0.0, 0.0)
+        inputs = dynbem.RotorInputs(collective_rad=math.radians(case["collective_deg"]), tilt_lon=0.0, tilt_lat=0.0,
+                                    R_hub=np.eye(3), v_hub_world=np.array([speed, 0.0, 0.0]),
+                                    wind_world=np.zeros(3), omega_rad_s=omega, rho_kg_m3=case["density"])
+        model.compute_forces(inputs, state)  # warm-up
+        calls = 200
+        best, best_cpu = math.inf, math.inf
+        for _ in range(repeats):
+            began, began_cpu = time.perf_counter(), time.process_time()
+            for _ in range(calls):
+                model.compute_forces(inputs, state)
+            best_cpu = min(best_cpu, time.process_time() - began_cpu)
+            best = min(best, time.perf_counter() - began)
+        timings.append({"radial": radial, "azimuths": azimuths, "per_call_s": best / calls,
+                        "per_call_cpu_s": best_cpu / calls})
+    return timings
 
 
 # --------------------------------------------------------------------------------------------------------
@@ -188,6 +243,65 @@ def run_ours(case: dict, points: int, repeats: int) -> dict:
             "converged": bool(np.all(result.converged))}
 
 
+def run_ours_forward(case: dict, repeats: int) -> list[dict]:
+    """Our numerical forward-flight model (rotor_engine.forward.bet.forward_rotor), one point per call with the flap
+    equilibrium solved: 72 ψ × 24 x with periodic flapping (H = 12), and on the peer's grids with harmonic
+    flapping (H = 1). Stall search off (the peer has none)."""
+    import numpy as np
+
+    sys.path.insert(0, str(ROOT))
+    from rotor_engine.airfoils.models import LinearAirfoil
+    from rotor_engine.forward.bet import forward_rotor
+    from rotor_engine.rotor import Rotor, linear_twist, tapered_chord
+
+    radius = case["radius"]
+    rotor = Rotor(radius, case["blades"], tapered_chord(case["solidity"] * np.pi * radius / case["blades"]),
+                  linear_twist(math.radians(case["twist_deg"])), 0.0, LinearAirfoil(case["lift_slope"],
+                                                                                    (case["cd0"], 0.0, 0.0)))
+    grids = [(72, 24, 12)] + [(azimuths, radial, 1) for radial, azimuths in case["peer_grids"]]
+    timings = []
+    for azimuths, radial, harmonics in grids:
+        def one():
+            return forward_rotor(rotor, case["advance_ratio"], math.radians(case["collective_deg"]),
+                                 math.radians(case["theta_1c_deg"]), math.radians(case["theta_1s_deg"]),
+                                 lock_number=case["lock_number"], inflow_ratio=case["inflow_ratio"],
+                                 azimuth_points=azimuths, radial_points=radial, harmonics=harmonics,
+                                 diagnostics=False)
+
+        result = one()  # warm-up
+        calls = 20
+
+        def calls_of_one():
+            for _ in range(calls):
+                one()
+
+        timings.append({"azimuths": azimuths, "radial": radial, "harmonics": harmonics,
+                        "per_call_s": min(_timed(calls_of_one) for _ in range(repeats)) / calls,
+                        "per_call_cpu_s": min(_timed(calls_of_one, time.process_time) for _ in range(repeats)) / calls,
+                        "converged": bool(np.all(result.converged))})
+    return timings
+
+
+def forward_rows(ours: list[dict], peer: list[dict] | None) -> list[tuple[str, str]]:
+    """Rows of the forward-flight comparison (issue 14)."""
+    rows = []
+    for t in ours:
+        flapping = "periodic" if t["harmonics"] > 1 else "harmonic"
+        rows.append((f"forward flight, ours (forward_rotor, {t['azimuths']} psi x {t['radial']} x, {flapping} flapping "
+                     f"H = {t['harmonics']}, flap equilibrium solved): one point",
+                     f"{t['per_call_s'] * 1e6:.0f} us (CPU {t['per_call_cpu_s'] * 1e6:.0f} us)"
+                     + ("" if t["converged"] else " NOT CONVERGED")))
+    for p in peer or []:
+        rows.append((f"peer {PEER} Pitt-Peters compute_forces, {p['radial']} x x {p['azimuths']} psi: loads at a "
+                     "given inflow state, SOLVES NO FLAP EQUILIBRIUM (nor the inflow)",
+                     f"{p['per_call_s'] * 1e6:.0f} us (CPU {p['per_call_cpu_s'] * 1e6:.0f} us)"))
+        same = next((t for t in ours if (t["radial"], t["azimuths"]) == (p["radial"], p["azimuths"])), None)
+        if same is not None:
+            rows.append((f"… ours harmonic on the same grid ÷ peer (ours also solves the flap equilibrium)",
+                         f"{same['per_call_s'] / p['per_call_s']:.2f} (CPU {same['per_call_cpu_s'] / p['per_call_cpu_s']:.2f})"))
+    return rows
+
+
 def _timed(function, clock=time.perf_counter) -> float:
     began = clock()
     function()
@@ -202,14 +316,15 @@ def peer_rows(points: int = 1000, repeats: int = 3, venv: Path = DEFAULT_VENV,
               version: str = PEER_VERSION) -> list[tuple[str, str]]:
     """Rows (name, value) for benchmarks/run.py's table."""
     ours = run_ours(CASE, points, repeats)
+    ours_forward = run_ours_forward(FORWARD_CASE, repeats)
     rows = [(f"BEMT {points} collectives x {CASE['stations']} stations, ours in one call: per operating point",
              f"{ours['per_point_s'] * 1e6:.1f} us"),
             ("ours single-point call", f"{ours['single_point_s'] * 1e6:.0f} us")]
     python, error = ensure_peer(venv, version)
-    peer = run_peer(python, CASE, points, repeats) if python else {"error": error}
+    peer = run_peer(python, CASE, points, repeats, forward=FORWARD_CASE) if python else {"error": error}
     if "error" in peer:
         rows.append((f"peer {PEER}=={version}", f"NOT RUN: {peer['error']}"))
-        return rows
+        return rows + forward_rows(ours_forward, None)
     ct_ours, ct_peer = ours["ct"], peer["ct"]
     rel = [abs(a / b - 1) for a, b in zip(ct_ours, ct_peer, strict=False)]
     worst = max(range(len(rel)), key=rel.__getitem__)
@@ -233,7 +348,7 @@ def peer_rows(points: int = 1000, repeats: int = 3, venv: Path = DEFAULT_VENV,
          f"{ct_ours[mid]:.6f}, {ct_peer[mid]:.6f} ({ct_ours[mid] / ct_peer[mid] - 1:+.2%})"),
         ("C_Q agreement with the peer: max |ours/peer - 1|", f"{cq_rel:.1e}"),
     ]
-    return rows
+    return rows + forward_rows(ours_forward, peer.get("forward"))
 
 
 def main() -> None:

@@ -14,9 +14,18 @@ Run with the project's virtual environment, from anywhere::
 
     .venv/bin/python tools/replay.py                    # baseline c2c12f0
     .venv/bin/python tools/replay.py --baseline HEAD~3 --only bemt --show 5
+    .venv/bin/python tools/replay.py --baseline cd1124e --tolerance 1e-12 --absolute residual=1e-15
 
-Exit status: 0 when nothing differs, 1 when a response or a non-description part of the OpenAPI document
-differs, 2 when the harness cannot run (no baseline commit, a tree that does not import).
+With ``--tolerance REL`` the comparison is numerical instead of byte for byte: answers whose JSON bodies differ
+only in numbers pass when every number is within REL relative of the baseline's, |new − old| ≤ REL·max(|old|,
+|new|), and the report lists each endpoint's fields with the count of differing values and the largest relative
+and absolute difference. ``--absolute FIELD=ATOL`` judges a field (its last name, e.g. ``residual``, a quantity
+that is rounding noise) by the absolute difference instead. Anything else that differs (a status, a header, a
+string, a key, a non-JSON body) still fails.
+
+Exit status: 0 when nothing differs (with ``--tolerance``: nothing beyond it), 1 when a response or a
+non-description part of the OpenAPI document differs, 2 when the harness cannot run (no baseline commit, a tree
+that does not import).
 """
 
 from __future__ import annotations
@@ -267,6 +276,7 @@ def hover_and_climb_requests(rotor: dict) -> Iterator[Request]:
             yield post(f"bemt sweep {spacing} root_loss={root_loss}", "POST", "/v1/axial/bemt",
                        {"rotor": rotor, "collective": [4.0, 8.0, 12.0], "climb_rate": 3.0, "stations": 30,
                         "station_spacing": spacing, "root_loss": root_loss, "tip_loss": "prandtl"})
+    yield from single_point_bemt_requests(rotor)
     yield post("bemt trim to thrust", "POST", "/v1/axial/bemt", {"rotor": rotor, "thrust": [50000, 71172]})
     yield post("bemt trim to ct, no tip loss", "POST", "/v1/axial/bemt",
                {"rotor": rotor, "ct": 0.006, "tip_loss": "none", "stations": 500})
@@ -283,6 +293,24 @@ def hover_and_climb_requests(rotor: dict) -> Iterator[Request]:
                {"weight": 71172, "rotor": rotor, "climb_rate": [0, 5, 10]})
     yield post("climb from excess power with kappa", "POST", "/v1/axial/climb",
                {"weight": 71172, "radius": 8.18, "excess_power": [0, 50000, 1e6], "induced_power_factor": 1.15})
+
+
+def single_point_bemt_requests(rotor: dict) -> Iterator[Request]:
+    """Single BEMT points, the service's commonest request: collectives from 0° to 15° (stalled stations at the top),
+    in hover and climb, on several grids and blades (the single-point path of rotor_engine/axial/bemt.py)."""
+    rotors = {"": rotor, " tapered, cut out": {**rotor, "taper_ratio": 0.6, "root_cutout": 0.15},
+              " two blades, untwisted": {**rotor, "blade_count": 2, "twist": 0.0}}
+    for name, body in rotors.items():
+        for collective in range(0, 16):
+            for climb_rate in (0.0, 3.0, 12.0):
+                yield Request.of(f"bemt point{name} {collective} deg, climb {climb_rate:g} m/s", "POST",
+                                 "/v1/axial/bemt", {"rotor": body, "collective": float(collective),
+                                                    "climb_rate": climb_rate})
+    for stations, spacing in ((20, "uniform"), (50, "cosine"), (200, "uniform")):
+        for collective in (3.0, 8.0, 12.0):
+            yield Request.of(f"bemt point {stations} {spacing} stations {collective:g} deg", "POST", "/v1/axial/bemt",
+                             {"rotor": rotor, "collective": collective, "climb_rate": 2.0, "stations": stations,
+                              "station_spacing": spacing})
 
 
 def design_ground_and_descent_requests(rotor: dict, untwisted: dict) -> Iterator[Request]:
@@ -631,6 +659,91 @@ def response_differences(old: dict, new: dict) -> list[str]:
     return [*lines, f"body bytes differ at byte {at}: {old_body[window]!r} -> {new_body[window]!r}"]
 
 
+def _is_number(value: Any) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+@dataclass
+class FieldSpread:
+    """How one field of one endpoint differs numerically over the replayed answers."""
+
+    values: int = 0  # differing numbers
+    requests: int = 0
+    relative: float = 0.0  # largest |new − old| / max(|old|, |new|)
+    absolute: float = 0.0  # largest |new − old|
+
+
+def numeric_differences(old: dict, new: dict) -> tuple[list[tuple[str, float, float]], list[str]] | None:
+    """For two answers of the same status and headers with JSON bodies: the differing numbers as (field, relative,
+    absolute), the field being the JSON path without list indices, and the lines of every other difference; None
+    when the answers are not both JSON of the same status and headers (judged byte for byte only)."""
+    (old_status, old_headers, old_body), (new_status, new_headers, new_body) = normalised(old), normalised(new)
+    if old_status != new_status or old_headers != new_headers or "json" not in dict(old_headers).get(
+            "content-type", ""):
+        return None
+    try:
+        found = list(json_differences(json.loads(old_body), json.loads(new_body)))
+    except ValueError:
+        return None
+    numbers, others = [], []
+    for path, a, b in found:
+        if _is_number(a) and _is_number(b) and math.isfinite(a) and math.isfinite(b):
+            absolute = abs(float(b) - float(a))
+            relative = absolute / max(abs(float(a)), abs(float(b)))  # not both zero: they differ
+            numbers.append((re.sub(r"\[\d+\]", "", path), relative, absolute))
+        else:
+            others.append(f"{path}: {_short(a)} -> {_short(b)}")
+    return numbers, others
+
+
+def tolerance_report(requests: list[Request], results: dict[str, dict], tolerance: float,
+                     absolute: dict[str, float], show: int) -> int:
+    """The numerical comparison of ``--tolerance``: per endpoint and field, the spread of the differing numbers."""
+    old_answers, new_answers = results["baseline"]["answers"], results["working tree"]["answers"]
+    spreads: dict[tuple[str, str], FieldSpread] = {}
+    failing, numeric_only = [], 0
+    for request, old, new in zip(requests, old_answers, new_answers, strict=True):
+        lines = response_differences(old, new)
+        if not lines:
+            continue
+        split = numeric_differences(old, new)
+        if split is None or split[1]:
+            failing.append((request, lines if split is None else split[1]))
+            continue
+        numeric_only += 1
+        endpoint = f"{request.method} {request.path.split('?')[0]}"
+        beyond = False
+        for field_path in dict.fromkeys(path for path, _, _ in split[0]):
+            spread = spreads.setdefault((endpoint, field_path), FieldSpread())
+            spread.requests += 1
+        for field_path, relative, difference in split[0]:
+            spread = spreads[(endpoint, field_path)]
+            spread.values += 1
+            spread.relative, spread.absolute = max(spread.relative, relative), max(spread.absolute, difference)
+            name = field_path.rsplit(".", 1)[-1]
+            beyond |= difference > absolute[name] if name in absolute else relative > tolerance
+        if beyond:
+            failing.append((request, [f"numbers beyond the tolerance in {endpoint}"]))
+    for request, lines in failing[:show]:
+        print(f"\n--- {request.label}\n    {request.method} {request.path}")
+        print("\n".join(f"    {line}" for line in lines[:12]))
+    print(f"\nnumbers that differ, by endpoint and field (relative tolerance {tolerance:g}"
+          + "".join(f", {name} absolute {atol:g}" for name, atol in absolute.items()) + "):")
+    print(f"    {'requests':>8} {'values':>7} {'max relative':>13} {'max absolute':>13}  endpoint  field")
+    for (endpoint, field_path), spread in sorted(spreads.items(), key=lambda item: -item[1].relative):
+        print(f"    {spread.requests:8d} {spread.values:7d} {spread.relative:13.3e} {spread.absolute:13.3e}  "
+              f"{endpoint}  {field_path}")
+    descriptions, added, others = openapi_differences(results["baseline"]["openapi"],
+                                                      results["working tree"]["openapi"])
+    print(f"\nOpenAPI: {len(descriptions)} paths differ in descriptions, {len(others)} elsewhere; "
+          f"{len(added)} operations or schemas are new")
+    beyond = sum(lines[0].startswith("numbers beyond") for _, lines in failing)
+    identical = len(requests) - numeric_only - (len(failing) - beyond)
+    print(f"\n{len(requests)} requests: {identical} byte for byte identical, {numeric_only - beyond} differ in numbers "
+          f"within the tolerance, {beyond} in numbers beyond it, {len(failing) - beyond} otherwise")
+    return 1 if failing or others else 0
+
+
 NEW_PARTS = re.compile(r"^\$\.(paths\.[^.]+(\.(get|post|put|patch|delete))?|components\.schemas\.[^.]+)$")
 
 
@@ -695,6 +808,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--only", help="replay only the requests whose label, method or path contains this text")
     parser.add_argument("--show", type=int, default=25, help="differing requests printed in full (default 25)")
     parser.add_argument("--list", action="store_true", help="print the corpus' labels and stop")
+    parser.add_argument("--tolerance", type=float, help="compare JSON numbers to this relative tolerance")
+    parser.add_argument("--absolute", action="append", default=[], metavar="FIELD=ATOL",
+                        help="with --tolerance, judge this field by its absolute difference (repeatable)")
     parser.add_argument("--serve", nargs=3, metavar=("TREE", "REQUESTS", "OUT"), help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.serve:
@@ -717,6 +833,9 @@ def main(argv: list[str] | None = None) -> int:
         print(stop, file=sys.stderr)
         return 2
     print(f"baseline: {results['baseline']['service']}\nworking tree: {results['working tree']['service']}")
+    if args.tolerance is not None:
+        absolute = {name: float(atol) for name, _, atol in (item.partition("=") for item in args.absolute)}
+        return tolerance_report(requests, results, args.tolerance, absolute, args.show)
     return report(requests, results, args.show)
 
 

@@ -678,14 +678,23 @@ def _cached_point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | Non
 
 
 def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: float, max_iterations: int):
-    """λ of one point on the fast path: :func:`_solve_closed_form`'s arithmetic, operation for operation, on
-    (1, n) arrays with everything that the checks of :func:`_point_path` make an identity left out (|λ| = λ,
-    max(θx, 0) = θx, C > 0). Returns λ, θ, θx, converged, iterations (internal)."""
+    """λ of one point on the fast path: :func:`_solve_closed_form`'s iteration on (1, n) arrays, in as few array
+    operations as the checks of :func:`_point_path` allow (|λ| = λ, max(θx, 0) = θx, C > 0), which changes
+    roundings only. Returns λ, θ, converged, iterations (internal).
+
+    With A = arccos(e^{−f}), F = (2/π)A and √(1 − e^{−2f}) = sin A, so the gap λ − G(F(λ)) and its slope are::
+
+        C = σa/16 − (λ_c/π)A,  S = √(C² + (2/π)A B),  G = B/(S + C),
+        d/dλ [λ − G] = 1 + G(G − λ_c) e^{−f}(−f) / (π S λ sin A)
+
+    (−f = neg_k/λ; G' = −G(G − λ_c)/(2S) from Eq. 2.5.38, F' = −(2/π)e^{−f} f/(λ sin A) from §2.4).
+    """
     work = _workspace(p.x.shape)
     theta = collective + p.twist
     theta -= p.twist_reference  # θ(x) = θ_0.75 + twist(x) − twist(0.75)
     thx = np.multiply(theta, p.x)
-    b = np.multiply(p.sa8, thx)  # σaθx/8, θx > 0
+    b = np.multiply(p.sa8, thx)  # B = σaθx/8, θx > 0
+    b_pi = np.multiply(b, 2.0 / np.pi)
     climb = lam_c != 0.0
     # the start: F = 1, the notes' Eq. (2.5.38)
     if climb:
@@ -697,61 +706,54 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
     np.sqrt(lam, lam)
     lam += c0
     np.divide(b, lam, lam)
-    sa16, sa16_squared, neg_k = p.sa16, p.sa16_squared, p.neg_k
-    m, q, e, F, root, dF = work["m"], work["q"], work["e"], work["F"], work["root"], work["dF"]
-    cw, c2w, sw, fixed, dlam, gap_out = work["c"], work["c2"], work["s"], work["fixed"], work["dlam"], work["gap"]
+    sa16, sa16_squared, neg_k, lc_pi = p.sa16, p.sa16_squared, p.neg_k, -lam_c / np.pi
+    m, q, e, angle, sine = work["m"], work["q"], work["e"], work["A"], work["sinA"]
+    cw, c2w, sw, fixed, slope, gap_out, v = (work["c"], work["c2"], work["s"], work["fixed"], work["slope"],
+                                            work["gap"], work["v"])
 
     def gap(lam):  # λ − G(F(λ)) and its slope floored at 0.1, as _solve_closed_form's gap
         np.maximum(lam, FLOOR, m)  # |λ| floored, λ ≥ 0 in the bracket
         np.divide(neg_k, m, q)  # −f
         np.exp(q, e)
-        np.arccos(e, F)
-        np.multiply(F, 2.0 / np.pi, F)  # §2.4, Prandtl
-        np.multiply(e, e, root)
-        np.subtract(1.0, root, root)
-        np.maximum(root, FLOOR, root)
-        np.sqrt(root, root)
-        np.multiply(root, m, root)
-        np.multiply(e, q, dF)
-        np.divide(dF, root, dF)
-        np.multiply(dF, 2.0 / np.pi, dF)  # dF/dλ = −(2/π) e f/(λ√(1 − e^{−2f}))
+        np.arccos(e, angle)  # F = (2/π)A, §2.4
         if climb:
-            c = np.multiply(F, lam_c, cw)
-            c *= -0.5
-            c += sa16
+            c = np.multiply(angle, lc_pi, cw)
+            np.add(c, sa16, c)
             c_squared = np.multiply(c, c, c2w)
         else:
             c, c_squared = sa16, sa16_squared
-        s = np.multiply(F, b, sw)
-        s += c_squared
+        s = np.multiply(angle, b_pi, sw)
+        np.add(s, c_squared, s)
         np.sqrt(s, s)
         np.add(s, c, fixed)
-        np.divide(b, fixed, fixed)  # Eq. (2.5.38), C > 0
+        np.divide(b, fixed, fixed)  # G, Eq. (2.5.38), C > 0
         if climb:
-            np.subtract(fixed, lam_c, dlam)
-            np.multiply(dlam, fixed, dlam)
+            np.subtract(fixed, lam_c, slope)
+            np.multiply(slope, fixed, slope)
         else:
-            np.multiply(fixed, fixed, dlam)
-        np.divide(dlam, s, dlam)  # s ≥ C ≥ min σa/16 > the floor
-        np.multiply(dlam, -0.5, dlam)
-        difference = np.subtract(lam, fixed, gap_out)
-        np.multiply(dlam, dF, dlam)
-        np.subtract(1.0, dlam, dlam)
-        np.maximum(dlam, 0.1, dlam)
-        return difference, dlam
+            np.multiply(fixed, fixed, slope)
+        np.multiply(slope, e, slope)
+        np.multiply(slope, q, slope)
+        np.multiply(s, m, v)
+        np.multiply(v, np.sin(angle, sine), v)
+        np.divide(slope, v, slope)
+        np.multiply(slope, 1.0 / np.pi, slope)
+        np.add(slope, 1.0, slope)
+        np.maximum(slope, 0.1, slope)
+        return np.subtract(lam, fixed, gap_out), slope
 
     if climb:
         lower, upper = np.minimum(thx, lam_c), np.maximum(thx, lam_c)
     else:
         lower, upper = np.zeros(thx.shape), thx.copy()
-    root_ = rtsafe(gap, lam, lower, upper, xtol=tolerance, max_iterations=max_iterations, together=1)
-    return root_.x, theta, bool(root_.converged[0, 0]), root_.iterations
+    root = rtsafe(gap, lam, lower, upper, xtol=tolerance, max_iterations=max_iterations, together=1)
+    return root.x, theta, bool(root.converged[0, 0]), root.iterations
 
 
 def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_rate: float, stations: int, spacing,
                 tolerance: float, max_iterations: int, on_failure) -> BemtResult | None:
     """One operating point on the fast path, or None where it does not apply (the general path then answers the
-    same call). Same answers as :func:`_solve` and :func:`_result`, bit for bit (internal)."""
+    same call). The answers of :func:`_solve` and :func:`_result` to rounding (internal)."""
     p = _cached_point_path(rotor, stations, spacing)
     if p is None or not collective > p.least_collective:
         return None
@@ -772,17 +774,22 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
     cl = rotor.airfoil.lift_curve_slope * alpha  # Eq. (2.1.4)
     d0, d1, d2 = p.drag
     cd = d0 + d1 * alpha + d2 * (alpha * alpha)  # Eq. (2.1.6)
-    dct = p.half_sigma_x2 * cl  # dC_T/dx, Eq. (2.5.35)
-    dcq0 = p.half_sigma_x3 * cd
-    dcq = dct * lam + dcq0
+    rows = np.empty((5, lam.shape[1]))  # dC_T/dx, dC_Q/dx, λ_i dC_T/dx, dC_P0/dx, λx: integrated in one product
+    dct, dcq, dcpi, dcq0, lam_x = rows[0:1], rows[1:2], rows[2:3], rows[3:4], rows[4:5]
+    np.multiply(p.half_sigma_x2, cl, dct)  # dC_T/dx = (σ/2) C_l x², Eq. (2.5.35)
+    np.multiply(p.half_sigma_x3, cd, dcq0)  # (σ/2) C_d x³
+    np.multiply(dct, lam, dcq)
+    dcq += dcq0  # dC_Q/dx = (σ/2)(φ C_l + C_d) x³, §2.5
     lam_i = lam - lam_c if lam_c != 0.0 else lam
+    np.multiply(lam_i, dct, dcpi)
+    np.multiply(lam, x, lam_x)
     momentum = 4.0 * F * lam
     momentum *= lam_i
     momentum *= x
-    residual = np.max(np.abs(np.subtract(dct, momentum, momentum), momentum), axis=1)  # Eq. (2.5.37)
+    residual = np.abs(np.subtract(dct, momentum, momentum), momentum).max(axis=1)  # Eq. (2.5.37)
     stalled = alpha > p.stall if p.stall is not None else np.zeros(lam.shape, dtype=bool)
-    ct, cq, cpi, cp0 = dct @ w, dcq @ w, (lam_i * dct) @ w, dcq0 @ w
-    ct_, cq_, cpi_, cp0_ = float(ct[0]), float(cq[0]), float(cpi[0]), float(cp0[0])
+    ct_, cq_, cpi_, cp0_, lam_x_ = (rows @ w).tolist()
+    ct, cq, cpi, cp0 = np.array([ct_]), np.array([cq_]), np.array([cpi_]), np.array([cp0_])
     if not (converged and ct_ > 0.0 and cq_ > 0.0) or np.count_nonzero(stalled):  # a flag, an error or a warning: as _result
         s = _Setup(rotor=rotor, stations=st, tip_speed=tip_speed, speed_of_sound=None, tolerance=tolerance,
                    max_iterations=max_iterations, tip_loss_name="prandtl")
@@ -802,7 +809,7 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
     dynamic = rho * (math.pi * radius**2) * tip_speed**2  # ρA(ΩR)², as dimensional_totals
     power_scale = dynamic * tip_speed
     x0 = rotor.root_cutout
-    inflow = 2.0 * float(((lam * x) @ w)[0]) / (1.0 - x0**2)
+    inflow = 2.0 * lam_x_ / (1.0 - x0**2)
     values = np.array([collective, lam_c, ct_, cq_, cpi_, cpc, cp0_, cp_ideal, cp_ideal / cq_, kappa, inflow,
                        ct_ / st.solidity, ct_ * dynamic, cq_ * dynamic * radius, cq_ * power_scale,
                        cpi_ * power_scale, cpc * power_scale, cp0_ * power_scale])
