@@ -630,6 +630,7 @@ class _PointPath:
 
     stations: _Stations
     x: np.ndarray
+    x_squared: np.ndarray
     weight: np.ndarray  # (1, n) view, as the result's stations carry it
     sigma: np.ndarray
     twist: np.ndarray
@@ -640,6 +641,7 @@ class _PointPath:
     sa8: np.ndarray
     half_sigma_x2: np.ndarray
     half_sigma_x3: np.ndarray
+    corrections: dict  # integer j → the hover tip-loss correction at collective j·CORRECTION_STEP, see _correction
     least_collective: float  # above it θ(x)x > 0 at every station [rad]
     least_sa16: float  # min σa/16: C ≥ σa/32 > 0 at every F in [0, 1] while λ_c is below it [-]
     stall: float | None
@@ -648,6 +650,10 @@ class _PointPath:
 
 #: Margin [rad] by which a collective must clear :attr:`_PointPath.least_collective` for the fast path.
 _PITCH_MARGIN = 1e-9
+#: Spacing [rad] of the collectives at which the single-point start's tip-loss correction is kept (0.5°).
+CORRECTION_STEP = float(np.radians(0.5))
+#: Corrections kept per rotor and options (each n floats); one outside them is computed and not kept.
+KEPT_CORRECTIONS = 128
 
 
 def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
@@ -658,13 +664,13 @@ def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
             and np.ndim(st.twist_reference) == 0 and np.min(st.k_tip) > 1e-8 and np.min(st.sa16) > 1e3 * _TINY):
         return None
     row = {name: np.array(value)[None] for name, value in dict(
-        x=st.x, sigma=st.sigma, twist=st.twist, neg_k=-st.k_tip, sa16=st.sa16, sa16_squared=st.sa16_squared,
+        x=st.x, x_squared=st.x * st.x, sigma=st.sigma, twist=st.twist, neg_k=-st.k_tip, sa16=st.sa16, sa16_squared=st.sa16_squared,
         sa8=st.sa8, half_sigma_x2=st.half_sigma_x2, half_sigma_x3=st.half_sigma_x3).items()}
     for array in row.values():
         array.flags.writeable = False
     least = float(np.max(float(st.twist_reference) - st.twist))
     weight = st.weight[None]
-    return _PointPath(stations=st, weight=weight, twist_reference=float(st.twist_reference),
+    return _PointPath(stations=st, weight=weight, twist_reference=float(st.twist_reference), corrections={},
                       least_collective=least + _PITCH_MARGIN, least_sa16=float(np.min(st.sa16)),
                       stall=getattr(airfoil, "stall_angle", None), drag=tuple(airfoil.drag_coefficients), **row)
 
@@ -675,6 +681,26 @@ _NO_PATH = object()
 def _cached_point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
     path = per_rotor(rotor, ("bemt point", stations, spacing), lambda: _point_path(rotor, stations, spacing) or _NO_PATH)
     return None if path is _NO_PATH else path
+
+
+def _correction(p: _PointPath, j: int) -> np.ndarray:
+    """δ_j = λ − λ_F=1 in hover at the collective θ_j = j·CORRECTION_STEP, (1, n): what Prandtl's F adds to the
+    closed form (2.5.38) with F = 1, from the general solver to 1e-12 (zero where it does not converge). Kept with
+    the rotor's fast-path constants; it depends on the rotor, the options and j only (internal)."""
+    row = p.corrections.get(j)
+    if row is not None:
+        return row
+    st = p.stations
+    s = _Setup(rotor=None, stations=st, tip_speed=1.0, speed_of_sound=None, tolerance=1e-12, max_iterations=100,
+               tip_loss_name="prandtl")
+    g = _grid(s, np.array([j * CORRECTION_STEP]), np.zeros(1))
+    lam, converged, _ = _solve_closed_form(s, g)
+    b = st.sa8 * np.maximum(g.theta * g.x, 0.0)
+    row = lam - b / (np.sqrt(b + st.sa16_squared) + st.sa16) if converged[0] else np.zeros(g.x.shape)
+    row.flags.writeable = False
+    if len(p.corrections) < KEPT_CORRECTIONS:
+        p.corrections[j] = row
+    return row
 
 
 def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: float, max_iterations: int):
@@ -706,13 +732,27 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
     np.sqrt(lam, lam)
     lam += c0
     np.divide(b, lam, lam)
+    # ... plus the hover tip-loss correction interpolated between the two kept collectives around this one
+    t = collective / CORRECTION_STEP
+    j = math.floor(t)
+    below, above = _correction(p, j), _correction(p, j + 1)
+    step = np.subtract(above, below)
+    step *= t - j
+    step += below
+    lam += step
+    if climb:
+        lower, upper = np.minimum(thx, lam_c), np.maximum(thx, lam_c)
+        np.maximum(lam, lower, out=lam)
+    else:
+        lower, upper = np.zeros(thx.shape), thx.copy()
+    np.minimum(lam, upper, out=lam)  # rtsafe starts inside the bracket
     sa16, sa16_squared, neg_k, lc_pi = p.sa16, p.sa16_squared, p.neg_k, -lam_c / np.pi
     m, q, e, angle, sine = work["m"], work["q"], work["e"], work["A"], work["sinA"]
     cw, c2w, sw, fixed, slope, gap_out, v = (work["c"], work["c2"], work["s"], work["fixed"], work["slope"],
                                             work["gap"], work["v"])
 
     def gap(lam):  # λ − G(F(λ)) and its slope floored at 0.1, as _solve_closed_form's gap
-        np.maximum(lam, FLOOR, m)  # |λ| floored, λ ≥ 0 in the bracket
+        np.maximum(lam, FLOOR, out=m)  # |λ| floored, λ ≥ 0 in the bracket
         np.divide(neg_k, m, q)  # −f
         np.exp(q, e)
         np.arccos(e, angle)  # F = (2/π)A, §2.4
@@ -739,13 +779,9 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
         np.divide(slope, v, slope)
         np.multiply(slope, 1.0 / np.pi, slope)
         np.add(slope, 1.0, slope)
-        np.maximum(slope, 0.1, slope)
+        np.maximum(slope, 0.1, out=slope)
         return np.subtract(lam, fixed, gap_out), slope
 
-    if climb:
-        lower, upper = np.minimum(thx, lam_c), np.maximum(thx, lam_c)
-    else:
-        lower, upper = np.zeros(thx.shape), thx.copy()
     root = rtsafe(gap, lam, lower, upper, xtol=tolerance, max_iterations=max_iterations, together=1)
     return root.x, theta, bool(root.converged[0, 0]), root.iterations
 
@@ -788,15 +824,22 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
     momentum *= x
     residual = np.abs(np.subtract(dct, momentum, momentum), momentum).max(axis=1)  # Eq. (2.5.37)
     stalled = alpha > p.stall if p.stall is not None else np.zeros(lam.shape, dtype=bool)
+    mach = None
+    if conditions.speed_of_sound is not None:  # as _mach: ΩR√(x² + λ²)/a, which a plain linear airfoil ignores
+        mach = np.multiply(lam, lam)
+        mach += p.x_squared
+        np.sqrt(mach, mach)
+        mach = tip_speed * mach / conditions.speed_of_sound
     ct_, cq_, cpi_, cp0_, lam_x_ = (rows @ w).tolist()
     ct, cq, cpi, cp0 = np.array([ct_]), np.array([cq_]), np.array([cpi_]), np.array([cp0_])
     if not (converged and ct_ > 0.0 and cq_ > 0.0) or np.count_nonzero(stalled):  # a flag, an error or a warning: as _result
-        s = _Setup(rotor=rotor, stations=st, tip_speed=tip_speed, speed_of_sound=None, tolerance=tolerance,
+        s = _Setup(rotor=rotor, stations=st, tip_speed=tip_speed, speed_of_sound=conditions.speed_of_sound,
+                   tolerance=tolerance,
                    max_iterations=max_iterations, tip_loss_name="prandtl")
         g = _Grid(x=x, sigma=p.sigma, theta=theta, lc=None if lam_c == 0.0 else np.full(lam.shape, lam_c),
                   k_tip=None, k_root=None)
         raw = dict(collective=np.array([collective]), lam_c=np.array([lam_c]), grid=g, lam=lam, F=F, phi=phi,
-                   alpha=alpha, mach=None, cl=cl, cd=cd, dct=dct, dcq=dcq, ct=ct, cq=cq, cpi=cpi, cp0=cp0,
+                   alpha=alpha, mach=mach, cl=cl, cd=cd, dct=dct, dcq=dcq, ct=ct, cq=cq, cpi=cpi, cp0=cp0,
                    residual=residual, converged=np.array([converged]), iterations=iterations, stalled=stalled,
                    outside=None)
         return _result(s, raw, conditions.air_density, on_failure)
@@ -816,7 +859,7 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
     one = [values[i:i + 1] for i in range(values.size)]
     stations_ = BemtStations(x=x, weight=p.weight, pitch=theta, local_solidity=p.sigma, inflow_ratio=lam,
                              inflow_angle=phi, angle_of_attack=alpha, lift_coefficient=cl, drag_coefficient=cd,
-                             tip_loss_factor=F, dct_dx=dct, dcq_dx=dcq, stalled=stalled, mach_number=None)
+                             tip_loss_factor=F, dct_dx=dct, dcq_dx=dcq, stalled=stalled, mach_number=mach)
     return BemtResult(
         collective=one[0], climb_inflow_ratio=one[1], thrust_coefficient=one[2], torque_coefficient=one[3],
         power_coefficient=one[3], induced_power_coefficient=one[4], climb_power_coefficient=one[5],
@@ -927,12 +970,11 @@ def bemt(
     """
     check_failure_mode(on_failure)
     conditions = as_conditions(conditions, air_density, speed_of_sound)
-    if (type(collective) is float and type(climb_rate) in (float, int) and type(stations) is int
-            and tip_loss == "prandtl" and not root_loss and conditions.speed_of_sound is None
-            and conditions.omega is not None and math.isfinite(collective) and 0.0 <= climb_rate < math.inf
+    if (isinstance(collective, float) and isinstance(climb_rate, float | int) and type(stations) is int
+            and tip_loss == "prandtl" and not root_loss and conditions.omega is not None and math.isfinite(collective) and 0.0 <= climb_rate < math.inf
             and stations >= MIN_STATIONS and spacing in STATION_SPACINGS and type(tolerance) is float
             and 0.0 < tolerance < math.inf and type(max_iterations) is int and max_iterations >= 1):
-        result = _bemt_point(rotor, conditions, collective, float(climb_rate), stations, spacing, tolerance,
+        result = _bemt_point(rotor, conditions, float(collective), float(climb_rate), stations, spacing, tolerance,
                              max_iterations, on_failure)  # one point: the fast path, the same answer
         if result is not None:
             return result

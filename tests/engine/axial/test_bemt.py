@@ -257,6 +257,34 @@ def test_sweep_equals_points_one_by_one(airfoil):
         np.testing.assert_allclose(sweep.stations.inflow_ratio[i], one.stations.inflow_ratio[0], rtol=1e-12)
 
 
+# Source: the general (batched) solver on the same points; a single point of a plain linear airfoil with Prandtl
+# tip loss takes its own path (fewer array operations, a start corrected for F). Tolerance 1e-12 relative on every
+# total and station array that is not near zero (α, C_l and dC_T cancel where θ ≈ φ: 1e-12 of the largest there).
+
+@pytest.mark.parametrize("climb_rate", [0.0, 3.0, 10.0])
+@pytest.mark.parametrize("spacing", ["uniform", "cosine"])
+def test_a_single_point_answers_as_the_same_point_of_a_sweep(climb_rate, spacing):
+    rotor = make_rotor(linear_twist(np.radians(-8.0)), root_cutout=0.1)
+    collectives = np.radians([1.0, 2.3, 5.0, 7.77, 9.0, 13.0, 18.0][2 if climb_rate else 0:])  # C_T > 0
+    sweep = bemt(rotor, OMEGA, RHO, collective=collectives, climb_rate=climb_rate, spacing=spacing)
+    for i, theta in enumerate(collectives.tolist()):
+        one = bemt(rotor, OMEGA, RHO, collective=theta, climb_rate=climb_rate, spacing=spacing)
+        assert one.converged.tolist() == [True]
+        assert one.stations.stalled[0].tolist() == sweep.stations.stalled[i].tolist()
+        upflow = sweep.stations.inflow_ratio[i] < 0.0
+        assert len(one.warnings) == bool(sweep.stations.stalled[i].any()) + bool(upflow.any())
+        for name in ("collective", "thrust_coefficient", "torque_coefficient", "induced_power_coefficient",
+                     "climb_power_coefficient", "profile_power_coefficient", "figure_of_merit", "induced_power_factor",
+                     "inflow_ratio", "ct_over_sigma", "thrust", "power", "induced_power", "profile_power"):
+            assert getattr(one, name).shape == (1,)
+            assert getattr(one, name)[0] == pytest.approx(getattr(sweep, name)[i], rel=1e-12, abs=0.0), name
+        for name in ("inflow_ratio", "inflow_angle", "tip_loss_factor", "drag_coefficient", "dcq_dx", "pitch",
+                     "angle_of_attack", "lift_coefficient", "dct_dx"):
+            got, want = getattr(one.stations, name)[0], getattr(sweep.stations, name)[i]
+            np.testing.assert_allclose(got, want, rtol=0.0, atol=1e-12 * np.max(np.abs(want)), err_msg=name)
+        assert one.residual[0] < 1e-15 and one.iterations <= 5
+
+
 # --- Climb, §2.3 ----------------------------------------------------------------------------------------
 # Source: §2.3/2.5: at fixed pitch a climb rate lowers every station's angle of attack (α = θ − λ/x with λ
 # rising with λ_c), so C_T falls monotonically; the momentum check above covers F = 1 in climb.
@@ -400,10 +428,11 @@ def test_descent_is_refused():
 
 def test_non_convergence_raises_or_flags():
     rotor = make_rotor(linear_twist(np.radians(-8.0)))
+    collective = np.radians(8.3)  # between the kept start corrections of a single point (every 0.5°)
     with pytest.raises(ConvergenceError, match="after 1 iterations") as info:
-        bemt(rotor, OMEGA, RHO, collective=np.radians(8.0), max_iterations=1)
+        bemt(rotor, OMEGA, RHO, collective=collective, max_iterations=1)
     assert info.value.iterations == 1 and info.value.residual > 0
-    flagged = bemt(rotor, OMEGA, RHO, collective=np.radians(8.0), max_iterations=1, on_failure="flag")
+    flagged = bemt(rotor, OMEGA, RHO, collective=collective, max_iterations=1, on_failure="flag")
     assert not flagged.converged[0]
     assert np.isfinite(flagged.thrust_coefficient[0])
     assert any("not converged" in w for w in flagged.warnings)
