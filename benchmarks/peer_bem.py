@@ -292,8 +292,8 @@ def forward_rows(ours: list[dict], peer: list[dict] | None) -> list[tuple[str, s
                      f"{t['per_call_s'] * 1e6:.0f} us (CPU {t['per_call_cpu_s'] * 1e6:.0f} us)"
                      + ("" if t["converged"] else " NOT CONVERGED")))
     for p in peer or []:
-        rows.append((f"peer {PEER} Pitt-Peters compute_forces, {p['radial']} x x {p['azimuths']} psi: loads at a "
-                     "given inflow state, SOLVES NO FLAP EQUILIBRIUM (nor the inflow)",
+        rows.append((f"peer {PEER} Pitt-Peters compute_forces, {p['radial']} radial x {p['azimuths']} azimuth: loads "
+                     "at a given inflow state, SOLVES NO FLAP EQUILIBRIUM (nor the inflow)",
                      f"{p['per_call_s'] * 1e6:.0f} us (CPU {p['per_call_cpu_s'] * 1e6:.0f} us)"))
         same = next((t for t in ours if (t["radial"], t["azimuths"]) == (p["radial"], p["azimuths"])), None)
         if same is not None:

@@ -967,6 +967,12 @@ def bemt(
     the balance residual (σ/2)C_l(θ − λ/x)x² − 4Fλ(λ − λ_c)x is solved per station by a vectorised,
     bracketed Illinois iteration started from the linear closed form. Both give the same λ for the same
     lift curve. Totals are midpoint-rule integrals over [x0, 1]; C_P = C_Pi + C_Pc + C_P0 exactly.
+
+    A single operating point (numbers for ``collective`` and ``climb_rate``) of a plain linear airfoil with Prandtl
+    tip loss and no root loss, every station pitched up, takes a path of its own: the same iteration on one row of
+    stations in fewer array operations, started from Eq. (2.5.38) plus the hover tip-loss correction interpolated
+    from collectives 0.5° apart (kept with the rotor), so it usually needs 2 steps instead of 4. Its answers agree
+    with the sweep's to rounding (1e-12 relative); its ``iterations`` are its own.
     """
     check_failure_mode(on_failure)
     conditions = as_conditions(conditions, air_density, speed_of_sound)
