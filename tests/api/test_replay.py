@@ -103,3 +103,37 @@ def test_openapi_differences_in_descriptions_and_new_operations_are_told_apart()
     assert descriptions == ["$.paths./a.post.description: Old words. -> Better words."]
     assert added == ["$.components.schemas.B", "$.paths./a.get", "$.paths./b"]
     assert others == ['$.components.schemas.A.title: <absent> -> A', "$.paths./a.post.parameters[0].maximum: 50 -> 60"]
+
+
+# --- --tolerance: numbers compared numerically ---------------------------------------------------------------------
+# Source: answers written here by hand, with differences of known size.
+
+def test_numbers_are_compared_by_relative_difference_per_field():
+    old = _answer({"ct": [0.005, 0.00625], "iterations": 4, "solver": "closed_form"})
+    new = _answer({"ct": [0.005, 0.006250000000000001], "iterations": 2, "solver": "closed_form"})
+    numbers, others = replay.numeric_differences(old, new)
+    assert others == []
+    assert [field for field, _, _ in numbers] == ["$.ct", "$.iterations"]
+    (_, ct_relative, ct_absolute), (_, it_relative, it_absolute) = numbers
+    assert ct_absolute == pytest.approx(8.67e-19, rel=1e-2) and ct_relative == pytest.approx(1.39e-16, rel=1e-2)
+    assert (it_relative, it_absolute) == (0.5, 2.0)
+
+
+def test_anything_but_a_number_still_differs_under_a_tolerance():
+    numbers, others = replay.numeric_differences(_answer({"solver": "closed_form", "ct": 0.005}),
+                                                 _answer({"solver": "root_finder", "ct": 0.005}))
+    assert numbers == [] and others == ["$.solver: closed_form -> root_finder"]
+    assert replay.numeric_differences(_answer({"ct": 0.005}), _answer({"detail": "no"}, 422)) is None
+
+
+def test_the_tolerance_report_passes_within_it_and_fails_beyond_it(capsys):
+    requests = [replay.Request.of("one", "POST", "/v1/axial/bemt", {"collective": 8.0})]
+
+    def results(new_ct: float, new_residual: float) -> dict:
+        return {"baseline": {"openapi": {}, "answers": [_answer({"ct": 0.00625, "residual": 1e-18})]},
+                "working tree": {"openapi": {}, "answers": [_answer({"ct": new_ct, "residual": new_residual})]}}
+
+    assert replay.tolerance_report(requests, results(0.006250000000000001, 3e-18), 1e-12, {"residual": 1e-15}, 5) == 0
+    assert "1 differ in numbers within the tolerance" in capsys.readouterr().out
+    assert replay.tolerance_report(requests, results(0.00625 * (1 + 1e-9), 3e-18), 1e-12, {"residual": 1e-15}, 5) == 1
+    assert "1 in numbers beyond it" in capsys.readouterr().out

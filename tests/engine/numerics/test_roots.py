@@ -142,3 +142,23 @@ def test_rtsafe_rows_converge_together():
                   max_iterations=100, together=1)
     assert root.converged.shape == (2, 2) and root.converged.all()
     np.testing.assert_allclose(root.x, [[1.0, 2.0], [3.0, 4.0]], atol=1e-14)
+
+
+def test_rtsafe_one_small_group_takes_the_same_steps_as_the_general_loop():
+    # Source: the general loop on the same equations (two copies of the row, so two groups); the one-group path of a
+    # single row measures its Newton step once, which may change the last bit of a step, not the iteration count.
+    targets = np.linspace(0.5, 60.0, 40)
+
+    def cube(x):
+        return x**3 - targets, 3.0 * x * x
+
+    one = rtsafe(cube, np.full((1, 40), 2.0), np.zeros((1, 40)), np.full((1, 40), 5.0), xtol=1e-13,
+                 max_iterations=100, together=1)
+    two = rtsafe(cube, np.full((2, 40), 2.0), np.zeros((2, 40)), np.full((2, 40), 5.0), xtol=1e-13,
+                 max_iterations=100, together=1)
+    assert one.converged.all() and two.converged.all() and one.iterations == two.iterations
+    np.testing.assert_allclose(one.x[0], np.cbrt(targets), rtol=0.0, atol=1e-13)
+    np.testing.assert_allclose(one.x[0], two.x[1], rtol=1e-15)
+    capped = rtsafe(cube, np.full((1, 40), 2.0), np.zeros((1, 40)), np.full((1, 40), 5.0), xtol=1e-13,
+                    max_iterations=2, together=1)
+    assert capped.iterations == 2 and not capped.converged.any()
