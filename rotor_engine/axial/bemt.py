@@ -631,6 +631,7 @@ class _PointPath:
     stations: _Stations
     x: np.ndarray
     x_squared: np.ndarray
+    x4: np.ndarray  # 4x
     weight: np.ndarray  # (1, n) view, as the result's stations carry it
     sigma: np.ndarray
     twist: np.ndarray
@@ -650,6 +651,9 @@ class _PointPath:
 
 #: Margin [rad] by which a collective must clear :attr:`_PointPath.least_collective` for the fast path.
 _PITCH_MARGIN = 1e-9
+#: Most stations of the single-point path (where numpy's per-call cost, not the arithmetic, is the time); with
+#: :data:`KEPT_CORRECTIONS` it bounds the corrections kept per rotor and options to 128 × 500 floats (512 KB).
+POINT_STATIONS = 500
 #: Spacing [rad] of the collectives at which the single-point start's tip-loss correction is kept (0.5°).
 CORRECTION_STEP = float(np.radians(0.5))
 #: Corrections kept per rotor and options (each n floats); one outside them is computed and not kept.
@@ -664,7 +668,7 @@ def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
             and np.ndim(st.twist_reference) == 0 and np.min(st.k_tip) > 1e-8 and np.min(st.sa16) > 1e3 * _TINY):
         return None
     row = {name: np.array(value)[None] for name, value in dict(
-        x=st.x, x_squared=st.x * st.x, sigma=st.sigma, twist=st.twist, neg_k=-st.k_tip, sa16=st.sa16, sa16_squared=st.sa16_squared,
+        x=st.x, x_squared=st.x * st.x, x4=4.0 * st.x, sigma=st.sigma, twist=st.twist, neg_k=-st.k_tip, sa16=st.sa16, sa16_squared=st.sa16_squared,
         sa8=st.sa8, half_sigma_x2=st.half_sigma_x2, half_sigma_x3=st.half_sigma_x3).items()}
     for array in row.values():
         array.flags.writeable = False
@@ -819,10 +823,10 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
     lam_i = lam - lam_c if lam_c != 0.0 else lam
     np.multiply(lam_i, dct, dcpi)
     np.multiply(lam, x, lam_x)
-    momentum = 4.0 * F * lam
+    momentum = np.multiply(F, lam)
     momentum *= lam_i
-    momentum *= x
-    residual = np.abs(np.subtract(dct, momentum, momentum), momentum).max(axis=1)  # Eq. (2.5.37)
+    momentum *= p.x4  # 4Fλ(λ − λ_c)x
+    residual_ = float(np.abs(np.subtract(dct, momentum, momentum), momentum).max())  # Eq. (2.5.37)
     stalled = alpha > p.stall if p.stall is not None else np.zeros(lam.shape, dtype=bool)
     mach = None
     if conditions.speed_of_sound is not None:  # as _mach: ΩR√(x² + λ²)/a, which a plain linear airfoil ignores
@@ -831,16 +835,15 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
         np.sqrt(mach, mach)
         mach = tip_speed * mach / conditions.speed_of_sound
     ct_, cq_, cpi_, cp0_, lam_x_ = (rows @ w).tolist()
-    ct, cq, cpi, cp0 = np.array([ct_]), np.array([cq_]), np.array([cpi_]), np.array([cp0_])
-    if not (converged and ct_ > 0.0 and cq_ > 0.0) or np.count_nonzero(stalled):  # a flag, an error or a warning: as _result
+    if not (converged and ct_ > 0.0 and cq_ > 0.0) or np.count_nonzero(stalled):  # a flag, error or warning: _result
         s = _Setup(rotor=rotor, stations=st, tip_speed=tip_speed, speed_of_sound=conditions.speed_of_sound,
-                   tolerance=tolerance,
-                   max_iterations=max_iterations, tip_loss_name="prandtl")
+                   tolerance=tolerance, max_iterations=max_iterations, tip_loss_name="prandtl")
+        ct, cq, cpi, cp0 = np.array([ct_]), np.array([cq_]), np.array([cpi_]), np.array([cp0_])
         g = _Grid(x=x, sigma=p.sigma, theta=theta, lc=None if lam_c == 0.0 else np.full(lam.shape, lam_c),
                   k_tip=None, k_root=None)
         raw = dict(collective=np.array([collective]), lam_c=np.array([lam_c]), grid=g, lam=lam, F=F, phi=phi,
                    alpha=alpha, mach=mach, cl=cl, cd=cd, dct=dct, dcq=dcq, ct=ct, cq=cq, cpi=cpi, cp0=cp0,
-                   residual=residual, converged=np.array([converged]), iterations=iterations, stalled=stalled,
+                   residual=np.array([residual_]), converged=np.array([converged]), iterations=iterations, stalled=stalled,
                    outside=None)
         return _result(s, raw, conditions.air_density, on_failure)
     lam_mom = 0.5 * lam_c + math.sqrt(0.25 * lam_c * lam_c + 0.5 * ct_)  # Eq. (2.3.33) solved for λ
@@ -855,8 +858,8 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
     inflow = 2.0 * lam_x_ / (1.0 - x0**2)
     values = np.array([collective, lam_c, ct_, cq_, cpi_, cpc, cp0_, cp_ideal, cp_ideal / cq_, kappa, inflow,
                        ct_ / st.solidity, ct_ * dynamic, cq_ * dynamic * radius, cq_ * power_scale,
-                       cpi_ * power_scale, cpc * power_scale, cp0_ * power_scale])
-    one = [values[i:i + 1] for i in range(values.size)]
+                       cpi_ * power_scale, cpc * power_scale, cp0_ * power_scale, residual_])
+    one = list(values.reshape(-1, 1))  # each a (1,) view
     stations_ = BemtStations(x=x, weight=p.weight, pitch=theta, local_solidity=p.sigma, inflow_ratio=lam,
                              inflow_angle=phi, angle_of_attack=alpha, lift_coefficient=cl, drag_coefficient=cd,
                              tip_loss_factor=F, dct_dx=dct, dcq_dx=dcq, stalled=stalled, mach_number=mach)
@@ -866,7 +869,7 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
         profile_power_coefficient=one[6], ideal_power_coefficient=one[7], figure_of_merit=one[8],
         induced_power_factor=one[9], inflow_ratio=one[10], ct_over_sigma=one[11], thrust=one[12], torque=one[13],
         power=one[14], induced_power=one[15], climb_power=one[16], profile_power=one[17],
-        converged=np.ones(1, dtype=bool), iterations=iterations, residual=residual, stations=stations_,
+        converged=np.ones(1, dtype=bool), iterations=iterations, residual=one[18], stations=stations_,
         solidity=st.solidity, solver="closed_form", tip_loss="prandtl", warnings=(),
     )
 
@@ -978,7 +981,7 @@ def bemt(
     conditions = as_conditions(conditions, air_density, speed_of_sound)
     if (isinstance(collective, float) and isinstance(climb_rate, float | int) and type(stations) is int
             and tip_loss == "prandtl" and not root_loss and conditions.omega is not None and math.isfinite(collective) and 0.0 <= climb_rate < math.inf
-            and stations >= MIN_STATIONS and spacing in STATION_SPACINGS and type(tolerance) is float
+            and MIN_STATIONS <= stations <= POINT_STATIONS and spacing in STATION_SPACINGS and type(tolerance) is float
             and 0.0 < tolerance < math.inf and type(max_iterations) is int and max_iterations >= 1):
         result = _bemt_point(rotor, conditions, float(collective), float(climb_rate), stations, spacing, tolerance,
                              max_iterations, on_failure)  # one point: the fast path, the same answer
