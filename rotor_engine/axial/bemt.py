@@ -689,25 +689,27 @@ def _cached_point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | Non
 
 def _correction(p: _PointPath, j: int) -> np.ndarray:
     """δ_j = λ − λ_F=1 in hover at the collective θ_j = j·CORRECTION_STEP, (1, n): what Prandtl's F adds to the
-    closed form (2.5.38) with F = 1, from the general solver to 1e-12 (zero where it does not converge). Kept with
-    the rotor's fast-path constants; it depends on the rotor, the options and j only (internal)."""
+    closed form (2.5.38) with F = 1, solved by this path itself from the F = 1 start to 1e-12 (zero where θ_j
+    pitches a station down or the solve does not converge). Kept with the rotor's fast-path constants; it depends on
+    the rotor, the options and j only (internal)."""
     row = p.corrections.get(j)
     if row is not None:
         return row
-    st = p.stations
-    s = _Setup(rotor=None, stations=st, tip_speed=1.0, speed_of_sound=None, tolerance=1e-12, max_iterations=100,
-               tip_loss_name="prandtl")
-    g = _grid(s, np.array([j * CORRECTION_STEP]), np.zeros(1))
-    lam, converged, _ = _solve_closed_form(s, g)
-    b = st.sa8 * np.maximum(g.theta * g.x, 0.0)
-    row = lam - b / (np.sqrt(b + st.sa16_squared) + st.sa16) if converged[0] else np.zeros(g.x.shape)
+    collective = j * CORRECTION_STEP
+    row = np.zeros(p.x.shape)
+    if collective > p.least_collective:
+        lam, theta, converged, _ = _solve_point(p, collective, 0.0, 1e-12, 100, corrected=False)
+        if converged:
+            b = p.sa8 * (theta * p.x)
+            np.subtract(lam, b / (np.sqrt(b + p.sa16_squared) + p.sa16), row)
     row.flags.writeable = False
     if len(p.corrections) < KEPT_CORRECTIONS:
         p.corrections[j] = row
     return row
 
 
-def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: float, max_iterations: int):
+def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: float, max_iterations: int,
+                 corrected: bool = True):
     """λ of one point on the fast path: :func:`_solve_closed_form`'s iteration on (1, n) arrays, in as few array
     operations as the checks of :func:`_point_path` allow (|λ| = λ, max(θx, 0) = θx, C > 0), which changes
     roundings only. Returns λ, θ, converged, iterations (internal).
@@ -736,14 +738,14 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
     np.sqrt(lam, lam)
     lam += c0
     np.divide(b, lam, lam)
-    # ... plus the hover tip-loss correction interpolated between the two kept collectives around this one
-    t = collective / CORRECTION_STEP
-    j = math.floor(t)
-    below, above = _correction(p, j), _correction(p, j + 1)
-    step = np.subtract(above, below)
-    step *= t - j
-    step += below
-    lam += step
+    if corrected:  # ... plus the hover tip-loss correction interpolated between the kept collectives around it
+        t = collective / CORRECTION_STEP
+        j = math.floor(t)
+        below, above = _correction(p, j), _correction(p, j + 1)
+        step = np.subtract(above, below)
+        step *= t - j
+        step += below
+        lam += step
     if climb:
         lower, upper = np.minimum(thx, lam_c), np.maximum(thx, lam_c)
         np.maximum(lam, lower, out=lam)

@@ -112,6 +112,7 @@ def test_numbers_are_compared_by_relative_difference_per_field():
     old = _answer({"ct": [0.005, 0.00625], "iterations": 4, "solver": "closed_form"})
     new = _answer({"ct": [0.005, 0.006250000000000001], "iterations": 2, "solver": "closed_form"})
     numbers, others = replay.numeric_differences(old, new)
+    numbers.sort()  # keys are compared in set order
     assert others == []
     assert [field for field, _, _ in numbers] == ["$.ct", "$.iterations"]
     (_, ct_relative, ct_absolute), (_, it_relative, it_absolute) = numbers
