@@ -1,8 +1,12 @@
 """The replay harness of issue 11 (tools/replay.py): behaviour unchanged against a baseline revision.
 
-The replay itself is slow (both apps answer about 900 requests) and needs the baseline commit, which a shallow
-clone lacks: it runs only with ``ROTOR_REPLAY=1`` (``ROTOR_REPLAY=1 python3 tasks.py test -m replay``). The
-other tests check the harness's corpus and its comparison on answers written here by hand.
+The replay itself is slow (both apps answer about 2,000 requests) and needs the baseline commit, which a shallow
+clone lacks: it runs only with ``ROTOR_REPLAY=1`` (``ROTOR_REPLAY=1 python3 tasks.py test -m replay``), against
+``ROTOR_REPLAY_BASELINE`` (default: the harness's baseline, the revision before the reorganisation, which the
+reorganisation answered byte for byte; later releases changed answers on purpose, see CHANGELOG.md, so a replay
+of today's tree names a recent baseline). ``ROTOR_REPLAY_TOLERANCE`` compares numbers to that relative tolerance
+instead of bytes, with the solvers' ``iterations`` counts exempt (a better start changes them, not the answer).
+The other tests check the harness's corpus and its comparison on answers written here by hand.
 """
 
 import base64
@@ -22,8 +26,8 @@ def _answer(body: dict, status: int = 200, content_type: str = "application/json
     return {"status": status, "headers": headers, "body": base64.b64encode(raw).decode()}
 
 
-def _baseline_present() -> bool:
-    found = subprocess.run(["git", "cat-file", "-e", f"{replay.DEFAULT_BASELINE}^{{commit}}"], cwd=replay.ROOT,
+def _baseline_present(baseline: str) -> bool:
+    found = subprocess.run(["git", "cat-file", "-e", f"{baseline}^{{commit}}"], cwd=replay.ROOT,
                            capture_output=True)
     return found.returncode == 0
 
@@ -31,9 +35,13 @@ def _baseline_present() -> bool:
 @pytest.mark.replay
 @pytest.mark.skipif(os.environ.get("ROTOR_REPLAY") != "1", reason="set ROTOR_REPLAY=1 to replay against the baseline")
 def test_the_working_tree_answers_every_request_as_the_baseline(capsys):
-    if not _baseline_present():
-        pytest.skip(f"baseline {replay.DEFAULT_BASELINE} is not in this clone")
-    status = replay.main(["--show", "40"])
+    baseline = os.environ.get("ROTOR_REPLAY_BASELINE", replay.DEFAULT_BASELINE)
+    if not _baseline_present(baseline):
+        pytest.skip(f"baseline {baseline} is not in this clone")
+    arguments = ["--show", "40", "--baseline", baseline]
+    if "ROTOR_REPLAY_TOLERANCE" in os.environ:
+        arguments += ["--tolerance", os.environ["ROTOR_REPLAY_TOLERANCE"], "--absolute", "iterations=1e9"]
+    status = replay.main(arguments)
     out = capsys.readouterr().out
     assert status == 0, out
     assert " 0 differ" in out and " 0 elsewhere" in out
