@@ -13,10 +13,17 @@ from prometheus_client import CollectorRegistry, Counter, Histogram
 from prometheus_client.multiprocess import MultiProcessCollector
 
 MULTIPROCESS_DIR = "PROMETHEUS_MULTIPROC_DIR"  # prometheus_client's switch to its multiprocess mode
+#: The methods counted under their own name (RFC 9110 §9 and PATCH, RFC 5789, less CONNECT and TRACE, which no
+#: route takes); any other method name a client sends is counted as ``other``, so clients cannot add label sets.
+METHODS = frozenset({"GET", "POST", "PUT", "DELETE", "PATCH", "HEAD", "OPTIONS"})
+OTHER_METHOD = "other"
 
 
 class Metrics:
     """Request counts by method, route and status, and latency histograms by method and route.
+
+    Methods outside :data:`METHODS` are counted as ``other`` (and paths that match no route as ``unmatched``, by
+    the caller), so the number of label sets is bounded by the routes, not by what clients send.
 
     In one process the metrics live in the app's own registry (no process-global state). When
     ``PROMETHEUS_MULTIPROC_DIR`` is set (``python -m service`` with several workers), prometheus_client keeps
@@ -42,6 +49,8 @@ class Metrics:
 
     def record(self, method: str, route: str, status: str, seconds: float) -> None:
         """Count the request and observe its latency [s]."""
+        if method not in METHODS:
+            method = OTHER_METHOD
         key = (method, route, status)
         children = self._children.get(key)
         if children is None:  # labels() checks and converts the label values: once per label set

@@ -2,8 +2,10 @@
 workers of a real ``python -m service`` with ``ROTOR_WORKERS=2`` (prometheus_client's multiprocess mode)."""
 
 import os
+import random
 import shutil
 import signal
+import string
 import threading
 
 import httpx
@@ -79,6 +81,28 @@ async def test_requests_are_labelled_by_route_template_and_unknown_paths_fold_in
     assert samples[(REQUESTS, (("method", "POST"), ("route", "/v1/axial/momentum"), ("status", "200")))] == 1
     assert {dict(labels)["route"] for name, labels in samples if name == REQUESTS} == {"unmatched",
                                                                                       "/v1/axial/momentum"}
+
+
+async def test_method_names_outside_the_standard_set_fold_into_one_label_set(client):
+    """Every method name a client invents becomes ``other``: 1,000 random names leave the scrape as it was after
+    one (issue 12, item 6: 10,000 random methods once made 180,000 series and a 17.6 MB scrape)."""
+    names = random.Random(12)
+    invented = {"".join(names.choices(string.ascii_uppercase, k=names.randint(3, 12))) for _ in range(1100)}
+    invented = sorted(invented - {"GET", "POST", "PUT", "DELETE", "PATCH", "HEAD", "OPTIONS"})[:1000]
+    assert len(invented) == 1000  # httpx sends a method upper-cased, so no lower-case names
+    await client.get("/metrics")  # the scrapes' own label set exists from here on
+    await client.request(invented[0], "/livez")
+    first = (await client.get("/metrics")).text
+    for method in invented[1:]:
+        await client.request(method, "/livez")
+    scrape = (await client.get("/metrics")).text
+    series = {key for key in _samples(scrape) if key[0].startswith(("rotor_http_requests", LATENCY))}
+    assert series == {key for key in _samples(first) if key[0].startswith(("rotor_http_requests", LATENCY))}
+    assert {dict(labels)["method"] for _, labels in series} == {"GET", "other"}
+    folded = [value for (name, labels), value in _samples(scrape).items()
+              if name == REQUESTS and dict(labels)["method"] == "other"]
+    assert sum(folded) == 1000
+    assert len(scrape) == pytest.approx(len(first), abs=200)  # only the counts' digits grow, not the series
 
 
 def test_the_multiprocess_directory_is_fresh_and_removed_with_the_environment_restored(monkeypatch):
