@@ -4,10 +4,14 @@
 FROM python:3.11-slim AS build
 ENV PIP_NO_CACHE_DIR=1 PIP_DISABLE_PIP_VERSION_CHECK=1
 WORKDIR /src
+COPY requirements.lock ./
+# The exact versions of requirements.lock (kept in step with pyproject.toml by tests/test_lock.py), then the project
+# without resolving again: the image holds what the tests ran against.
+RUN python -m venv /opt/venv && /opt/venv/bin/pip install --no-deps -r requirements.lock
 COPY pyproject.toml README.md ./
 COPY rotor_engine ./rotor_engine
 COPY service ./service
-RUN python -m venv /opt/venv && /opt/venv/bin/pip install .
+RUN /opt/venv/bin/pip install --no-deps . && /opt/venv/bin/pip check
 
 FROM python:3.11-slim AS runtime
 RUN useradd --create-home --uid 10001 rotor

@@ -9,6 +9,7 @@
     python3 tasks.py examples  re-render the documented example requests and responses
     python3 tasks.py bench     run the benchmarks (prints ratios measured in the same run)
     python3 tasks.py lint      ruff (the rules and line length of pyproject.toml)
+    python3 tasks.py lock      rewrite requirements.lock (the container's exact versions) from pyproject.toml
     python3 tasks.py help      this text
 
 Extra arguments after the task go to the underlying command (e.g. ``tasks.py test -k momentum``).
@@ -35,19 +36,22 @@ LINTED = ("rotor_engine", "service", "rotor_client", "tests", "benchmarks", "too
 
 
 def ensure_venv(extras: tuple[str, ...] = ()) -> None:
-    """Create .venv and install the project (editable) with ``extras``, unless the same pyproject.toml is
-    installed there already with at least those extras."""
+    """Create .venv and install the project (editable) with ``extras``, its runtime dependencies at the exact
+    versions of requirements.lock (the container's), unless the same pyproject.toml and lock are installed there
+    already with at least those extras."""
     if sys.version_info < (3, 11):  # noqa: UP036 - tasks.py runs under whichever python3 the machine has
         sys.exit("Python 3.11 or newer is needed")
     if not PYTHON.exists():
         venv.EnvBuilder(with_pip=True).create(VENV)
-    digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()
+    digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes() + (ROOT / "requirements.lock").read_bytes()
+                            ).hexdigest()
     installed = _installed()
     if installed.get("pyproject") == digest and set(extras) <= set(installed.get("extras", ())):
         return
     subprocess.run([PYTHON, "-m", "pip", "install", "--quiet", "--upgrade", "pip"], check=True)
     target = f".[{','.join(extras)}]" if extras else "."
-    subprocess.run([PYTHON, "-m", "pip", "install", "--quiet", "-e", target], check=True, cwd=ROOT)
+    subprocess.run([PYTHON, "-m", "pip", "install", "--quiet", "-c", "requirements.lock", "-e", target], check=True,
+                   cwd=ROOT)
     STAMP.write_text(json.dumps({"pyproject": digest, "extras": sorted(extras)}))
 
 
@@ -106,6 +110,7 @@ def main(argv: list[str]) -> int:
         "examples": ("-m", "tests.api.readme_examples"),
         "lint": ("-m", "ruff", "check", *LINTED),
         "bench": ("benchmarks/run.py",),
+        "lock": ("tools/lock.py",),
     }
     if task in commands:
         ensure_venv(("test",))
