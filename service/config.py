@@ -72,6 +72,20 @@ class Settings(BaseSettings):
         le=60,
         description="On SIGTERM, time spent answering with Connection: close and /readyz 503 before shutting down [s].",
     )
+    # --- connections (service/server.py) ---
+    limit_concurrency: int = Field(
+        128, ge=1, description="Most open connections, and most requests in progress, per worker process; beyond, "
+        "uvicorn answers 503."
+    )
+    keep_alive_seconds: int = Field(5, ge=1, description="An idle keep-alive connection is closed after this [s].")
+    header_timeout_seconds: float = Field(
+        10.0, gt=0, description="A connection that has not sent a request's complete headers this long after the "
+        "request's first byte (or after it opened) is closed [s]."
+    )
+    body_timeout_seconds: float = Field(
+        30.0, gt=0, description="A request whose body has not fully arrived this long after its headers is answered "
+        "408 [s]."
+    )
 
 
 @lru_cache

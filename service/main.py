@@ -61,7 +61,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         execution.start_workers(settings)
         gc.freeze()  # what start-up built stays out of the collector's full passes (each took up to 0.4 s)
         app.state.lifecycle.ready = True
-        yield
+        yield {"lifecycle": app.state.lifecycle}  # the server drains through it (service/server.py)
         app.state.lifecycle.ready = False
 
     app = FastAPIOffline(
@@ -85,7 +85,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         for route in router.routes
     ]
     app.router.routes[:0] = routes if settings.lean_routes else [fastapi_route(route) for route in routes]
-    app.add_middleware(BodyGuardMiddleware, max_body_bytes=settings.max_body_bytes)
+    app.add_middleware(BodyGuardMiddleware, max_body_bytes=settings.max_body_bytes,
+                       body_timeout_seconds=settings.body_timeout_seconds)
     app.add_middleware(FormatMiddleware, routes=app.routes)  # CSV, plots, 406, unknown query parameters
     if settings.cors_origins:
         app.add_middleware(

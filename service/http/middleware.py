@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import logging
 import os
 import re
@@ -22,14 +23,20 @@ _BODY_METHODS = {"POST", "PUT", "PATCH"}
 @dataclass
 class Lifecycle:
     """Where the app is in its life: ``ready`` to serve (/readyz), or ``draining`` before shutdown, when every
-    response asks the client to close its connection (set by ``python -m service`` on SIGTERM)."""
+    response asks the client to close its connection, then ``stopping``, when new requests are answered 503 (set by
+    ``python -m service`` on SIGTERM: service/server.py)."""
 
     ready: bool = True
     draining: bool = False
+    stopping: bool = False
 
 
 class RequestContextMiddleware:
-    """Assigns a request id, times the request, logs it as JSON and records the metrics."""
+    """Assigns a request id, times the request, logs it as JSON and records the metrics.
+
+    At shutdown it answers for the server: a request that starts once the server is stopping is answered 503, and
+    one that the server cancels (the end of ``ROTOR_GRACEFUL_SHUTDOWN_SECONDS``) before its answer has started is
+    answered 503 too, where uvicorn would send a bare 500."""
 
     def __init__(self, app: ASGIApp, metrics: Metrics, lifecycle: Lifecycle) -> None:
         self.app, self.metrics, self.lifecycle = app, metrics, lifecycle
@@ -53,18 +60,28 @@ class RequestContextMiddleware:
         status = 500
         start = time.perf_counter()
 
+        started = False
+
         async def send_with_id(message: Message) -> None:
-            nonlocal status
+            nonlocal status, started
             if message["type"] == "http.response.start":
-                status = message["status"]
+                status, started = message["status"], True
                 headers = message.setdefault("headers", [])
                 headers.append((b"x-request-id", request_id.encode()))
-                if self.lifecycle.draining:  # shutting down: let the client close this connection after the answer
-                    headers.append((b"connection", b"close"))
+                if self.lifecycle.draining and not any(name == b"connection" for name, _ in headers):
+                    headers.append((b"connection", b"close"))  # shutting down: the client closes after the answer
             await send(message)
 
         try:
-            await self.app(scope, receive, send_with_id)
+            if self.lifecycle.stopping:
+                await _stopping(scope, receive, send_with_id, "the server is shutting down: retry")
+            else:
+                await self.app(scope, receive, send_with_id)
+        except asyncio.CancelledError:
+            if started:
+                raise
+            asyncio.current_task().uncancel()  # answered, so the cancelled request ends here: no 500 from uvicorn
+            await _stopping(scope, receive, send_with_id, "the server stopped before the answer was ready: retry")
         finally:
             elapsed = time.perf_counter() - start
             route = getattr(scope.get("route"), "path", None) or "unmatched"
@@ -82,6 +99,13 @@ class RequestContextMiddleware:
                 )
 
 
+async def _stopping(scope: Scope, receive: Receive, send: Send, reason: str) -> None:
+    """503 with Retry-After, for a request the server will not answer because it is shutting down."""
+    response = problem_response(Request(scope), 503, "Shutting down", reason, slug="shutting-down",
+                                headers={"retry-after": "1"})  # and Connection: close, as every answer then
+    await response(scope, receive, send)
+
+
 def _is_json(content_type: bytes) -> bool:
     """Whether a Content-Type header names JSON (application/json or a +json type), parameters aside."""
     media_type = content_type.split(b";")[0].strip().lower()
@@ -89,15 +113,17 @@ def _is_json(content_type: bytes) -> bool:
 
 
 class BodyGuardMiddleware:
-    """Refuses bodies over ``max_body_bytes`` (413) and non-JSON bodies (415) before any parsing.
+    """Refuses bodies over ``max_body_bytes`` (413), non-JSON bodies (415) and bodies that take longer than
+    ``body_timeout_seconds`` to arrive (408), before any parsing.
 
-    A body with a declared Content-Length and no Transfer-Encoding is judged by its headers: the HTTP server
+    A body with a declared Content-Length and no Transfer-Encoding is judged by its headers first: the HTTP server
     delivers exactly that many bytes. Any other body (chunked, whose framing overrides a Content-Length, RFC 9112
-    §6.3) is counted as it arrives, buffered up to ``max_body_bytes`` and replayed to the app.
+    §6.3) is counted as it arrives. Either is read here, within the time limit (a client sending a byte a second
+    holds no worker), and replayed to the app.
     """
 
-    def __init__(self, app: ASGIApp, max_body_bytes: int) -> None:
-        self.app, self.max_body_bytes = app, max_body_bytes
+    def __init__(self, app: ASGIApp, max_body_bytes: int, body_timeout_seconds: float = 30.0) -> None:
+        self.app, self.max_body_bytes, self.body_timeout_seconds = app, max_body_bytes, body_timeout_seconds
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http" or scope["method"] not in _BODY_METHODS:
@@ -109,15 +135,19 @@ class BodyGuardMiddleware:
             await self._too_large(scope, receive, send)
             return
         json_body = _is_json(headers.get(b"content-type", b""))
-        if declared is not None:
-            if int(declared) and not json_body:
-                await self._not_json(scope, receive, send)
-                return
-            await self.app(scope, receive, send)
+        if declared is not None and int(declared) and not json_body:
+            await self._not_json(scope, receive, send)
             return
         chunks, size, more = [], 0, True
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + self.body_timeout_seconds
         while more:
-            message = await receive()
+            try:
+                async with asyncio.timeout_at(deadline):
+                    message = await receive()
+            except TimeoutError:
+                await self._too_slow(scope, receive, send)
+                return
             if message["type"] == "http.disconnect":
                 return
             chunk = message.get("body", b"")
@@ -127,7 +157,7 @@ class BodyGuardMiddleware:
                 return
             chunks.append(chunk)
             more = message.get("more_body", False)
-        body = b"".join(chunks)
+        body = chunks[0] if len(chunks) == 1 else b"".join(chunks)
         if body and not json_body:
             await self._not_json(scope, receive, send)
             return
@@ -141,6 +171,18 @@ class BodyGuardMiddleware:
             return {"type": "http.request", "body": body, "more_body": False}
 
         await self.app(scope, replay, send)
+
+    async def _too_slow(self, scope: Scope, receive: Receive, send: Send) -> None:
+        response = problem_response(
+            Request(scope),
+            408,
+            "Request timeout",
+            f"the request body did not arrive within {self.body_timeout_seconds:g} s",
+            slug="request-timeout",
+            errors=[FieldProblem(field="body", reason=f"not received within {self.body_timeout_seconds:g} s")],
+            headers={"connection": "close"},
+        )
+        await response(scope, receive, send)
 
     @staticmethod
     async def _not_json(scope: Scope, receive: Receive, send: Send) -> None:

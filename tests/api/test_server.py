@@ -89,7 +89,9 @@ def test_real_server_counts_a_chunked_body_that_also_declares_a_length(server):
             connection.sendall(b"0\r\n\r\n")
         except OSError:  # the server may answer and close before the whole body is sent
             pass
-        assert connection.recv(64).startswith(b"HTTP/1.1 413")
+        # httptools (llhttp) refuses the ambiguous framing itself with 400 (RFC 9112 §6.1 allows either); h11 passes
+        # it on and the body guard counts the chunks: 413
+        assert connection.recv(64)[:12] in (b"HTTP/1.1 400", b"HTTP/1.1 413")
 
 
 def test_sigterm_finishes_in_flight_requests_and_exits_cleanly(server):
@@ -127,3 +129,90 @@ def test_sigterm_drains_before_shutting_down():
         assert process.wait(30) in (0, -signal.SIGTERM)
     finally:
         _stop(process)
+
+
+# --- the production server: httptools and uvloop, slow and idle clients, the concurrency cap ----------------------
+
+
+@pytest.fixture(scope="module")
+def strict_server():
+    """A server with short client timeouts and a concurrency cap of 3, to see each limit act."""
+    base, process = _start_server(ROTOR_HEADER_TIMEOUT_SECONDS="1", ROTOR_BODY_TIMEOUT_SECONDS="1",
+                                  ROTOR_KEEP_ALIVE_SECONDS="1", ROTOR_LIMIT_CONCURRENCY="3")
+    host, port = base.removeprefix("http://").split(":")
+    yield (host, int(port)), process
+    _stop(process)
+
+
+def _closed_by_server(connection: socket.socket) -> bool:
+    """Whether the server closes the connection (reads until EOF; a 10 s guard against a hang, not a timing)."""
+    connection.settimeout(10)
+    try:
+        while connection.recv(65536):
+            pass
+    except ConnectionResetError:
+        pass
+    except TimeoutError:
+        return False
+    return True
+
+
+def test_the_server_runs_on_uvloop_with_the_httptools_parser(strict_server):
+    _, process = strict_server
+    with open(f"/proc/{process.pid}/maps") as maps:  # the files the process has mapped, its compiled extensions too
+        mapped = maps.read()
+    assert "/uvloop/loop." in mapped and "/httptools/parser/" in mapped
+
+
+def test_a_connection_that_sends_nothing_is_closed(strict_server):
+    address, _ = strict_server
+    with socket.create_connection(address) as connection:
+        assert _closed_by_server(connection)
+
+
+def test_headers_sent_a_byte_at_a_time_are_cut_off(strict_server):
+    """Each byte disarms uvicorn's keep-alive timer; the header timeout counts from the request's first byte."""
+    address, _ = strict_server
+    with socket.create_connection(address) as connection:
+        try:
+            for byte in b"GET /livez HTTP/1.1\r\nHost: test\r\nX-Slow: " + b"a" * 200:
+                connection.sendall(bytes([byte]))
+                time.sleep(0.1)
+        except (BrokenPipeError, ConnectionResetError):
+            return  # closed while we were still sending
+        pytest.fail("the server read 20 s of header bytes without closing")
+
+
+def test_a_body_that_stops_arriving_is_answered_408(strict_server):
+    address, _ = strict_server
+    with socket.create_connection(address, timeout=10) as connection:
+        connection.sendall(b"POST /v1/axial/momentum HTTP/1.1\r\nHost: test\r\nContent-Type: application/json\r\n"
+                           b"Content-Length: 100\r\n\r\n{\"thrust\": ")
+        answer = connection.recv(65536)
+    assert answer.startswith(b"HTTP/1.1 408"), answer[:200]
+    assert b"/problems/request-timeout" in answer
+
+
+def test_an_idle_keep_alive_connection_is_closed(strict_server):
+    address, _ = strict_server
+    with socket.create_connection(address, timeout=10) as connection:
+        connection.sendall(b"GET /livez HTTP/1.1\r\nHost: test\r\n\r\n")
+        assert connection.recv(65536).startswith(b"HTTP/1.1 200")
+        assert _closed_by_server(connection)
+
+
+def test_beyond_the_concurrency_cap_uvicorn_answers_503(strict_server):
+    """Two keep-alive connections, each answered once and left open, and a third make three: the cap, so the
+    third's request is answered 503; once the two have closed, it is served."""
+    address, _ = strict_server
+    livez = b"GET /livez HTTP/1.1\r\nHost: test\r\n\r\n"
+    with socket.create_connection(address, timeout=10) as one, socket.create_connection(address, timeout=10) as two:
+        for connection in (one, two):
+            connection.sendall(livez)
+            assert connection.recv(65536).startswith(b"HTTP/1.1 200")
+        with socket.create_connection(address, timeout=10) as three:
+            three.sendall(livez)
+            assert three.recv(65536).startswith(b"HTTP/1.1 503")
+    with socket.create_connection(address, timeout=10) as alone:
+        alone.sendall(livez)
+        assert alone.recv(65536).startswith(b"HTTP/1.1 200")
