@@ -1,7 +1,8 @@
 """Baseline for the service benchmark: a bare FastAPI endpoint doing no physics, with FastAPI's default request
 handling, the same request body as the service's single-point blade-element request and a response of the same
 shape and size (about 1.5 kB: 22 numbers, a nested atmosphere block, the models, warnings and units maps).
-Serve with ``uvicorn benchmarks.bare_app:app``."""
+Serve with ``uvicorn benchmarks.bare_app:app``, or as the service is served (uvloop, httptools, the same connection
+settings: ``python -m benchmarks.bare_app PORT``, for benchmarks/load_test.py)."""
 
 from fastapi import FastAPI
 from pydantic import BaseModel
@@ -59,3 +60,14 @@ async def echo(body: Body) -> Out:
                atmosphere=Atmosphere(density=1.225, temperature=288.15, pressure=101325.0, speed_of_sound=340.294,
                                      density_altitude=0.000154113532512968 * scale),
                values={name: scale * (i + 0.123456789012345) for i, name in enumerate(NAMES)})
+
+
+if __name__ == "__main__":
+    import sys
+
+    import uvicorn
+
+    from service.config import Settings
+    from service.server import uvicorn_config
+
+    uvicorn.Server(uvicorn_config(Settings(port=int(sys.argv[1]), log_level="WARNING"), app)).run()

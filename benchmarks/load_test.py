@@ -16,7 +16,12 @@
 3. Prints requests/s, p50/p99/max latency per endpoint and overall, errors (a non-200 answer or a transport
    error on an open connection) and dropped requests (a connection that could not be opened, or that closed
    under a request).
-4. Loads the server again and sends SIGTERM while requests are in flight; reports how many were in flight,
+4. The production server's absolute requests/s for single-point blade-element requests beside a bare FastAPI
+   endpoint served the same way (uvicorn with uvloop and httptools and the service's connection settings:
+   ``python -m benchmarks.bare_app PORT``), in alternating rounds, and the ratio; then /livez latency p50/p99
+   while heavy requests (2,000 autorotations each, run in the heavy-request workers) are sent back to back (the
+   issue asks for /livez under about 50 ms; tests assert an ordering, the number lives here).
+5. Loads the server again and sends SIGTERM while requests are in flight; reports how many were in flight,
    whether every one of them completed with 200, how long the server took to exit, its exit status, and
    whether its stderr holds a traceback.
 
@@ -37,6 +42,7 @@ import math
 import os
 import signal
 import socket
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -190,13 +196,14 @@ class Stats:
 
 
 async def drive(port: int, duration: float, connections: int, stats: Stats, *,
-                stop_event: asyncio.Event | None = None, events: list | None = None) -> float:
+                stop_event: asyncio.Event | None = None, events: list | None = None,
+                mix: list[tuple[str, dict]] | None = None) -> float:
     """Closed-loop load for ``duration`` s (or until ``stop_event``); returns the elapsed time.
 
     With ``events``, every request appends (path, sent at, finished at, HTTP status or None, error or None), so a
     caller can follow the requests that were in flight at a given moment. Each connection slot cycles through
     MIX, starting at its own offset."""
-    requests = [(path, request_bytes(path, body)) for path, body in MIX]
+    requests = [(path, request_bytes(path, body)) for path, body in (mix or MIX)]
     for path, _ in requests:
         stats.latencies.setdefault(path, [])
     deadline = time.perf_counter() + duration
@@ -308,6 +315,102 @@ def steady_load(server: Server, duration: float, connections: int, warmup: float
     return {"elapsed": elapsed, "stats": stats, "rows": summarise(stats, elapsed), "client_cpu": cpu / elapsed}
 
 
+#: The single-point request of benchmarks/run.py, and the bare endpoint's request of the same body.
+SINGLE = {"rotor": {"radius": 8.0, "blade_count": 4, "chord": 0.6283, "twist": -8.0, "tip_speed": 200.0},
+          "collective": 6.0}
+#: A heavy request, run in a worker process: 2,000 uniform-inflow autorotations, about a second.
+HEAVY = ("/v1/autorotation",
+         {"rotor": UNTWISTED, "weight": 71172, "collective": [10.0 * i / 1999 for i in range(2000)]})
+
+
+def start_bare(timeout: float = 30.0) -> Server:
+    """benchmarks/bare_app.py served as the service is (``python -m benchmarks.bare_app PORT``)."""
+    port = free_port()
+    stderr_path = Path(tempfile.mkstemp(prefix="rotor-bare-", suffix=".stderr")[1])
+    with open(stderr_path, "wb") as stderr:
+        process = subprocess.Popen([sys.executable, "-m", "benchmarks.bare_app", str(port)], cwd=ROOT,
+                                   stdout=subprocess.DEVNULL, stderr=stderr)
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            if http_post(port, "/echo", SINGLE)[0] == 200:
+                return Server(process, port, stderr_path)
+        except OSError:
+            time.sleep(0.1)
+    process.kill()
+    process.wait(10)
+    raise RuntimeError(f"bare app not ready: {stderr_path.read_text()[-2000:]}")
+
+
+def production_vs_bare(server: Server, rounds: int = 5, duration: float = 2.0, connections: int = 16) -> dict:
+    """Single-point blade-element requests/s of the service and the bare endpoint's, both served by uvicorn with
+    uvloop and httptools and the service's connection settings, in alternating rounds; the ratio is the median of
+    the rounds' ratios (the machine's speed drifts between rounds)."""
+    bare = start_bare()
+    targets = {"service": (server.port, [("/v1/axial/blade-element", SINGLE)]),
+               "bare": (bare.port, [("/echo", SINGLE)])}
+    results: dict[str, list[dict]] = {"service": [], "bare": []}
+    try:
+        for port, mix in targets.values():
+            asyncio.run(drive(port, 1.0, connections, Stats(), mix=mix))  # warm-up
+        for _ in range(rounds):
+            for name, (port, mix) in targets.items():
+                stats = Stats()
+                elapsed = asyncio.run(drive(port, duration, connections, stats, mix=mix))
+                row = summarise(stats, elapsed)["overall"]
+                results[name].append({**row, "errors": sum(stats.errors.values())})
+    finally:
+        stop_server(bare)
+    ratios = sorted(s["rps"] / b["rps"] for s, b in zip(results["service"], results["bare"], strict=True))
+    best = {name: max(rows, key=lambda r: r["rps"]) for name, rows in results.items()}
+    return {**best, "ratio": ratios[len(ratios) // 2], "ratios": ratios, "rounds": rounds,
+            "connections": connections}
+
+
+def livez_while_heavy(server: Server, seconds: float = 10.0, heavy_clients: int = 2) -> dict:
+    """/livez latency, one probe every 20 ms on a keep-alive connection, while ``heavy_clients`` connections send
+    heavy requests back to back (each runs in a heavy-request worker, ROTOR_HEAVY_WORKERS of them at once)."""
+    heavy_request = request_bytes(*HEAVY)
+    probe = b"GET /livez HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n"
+    latencies: list[float] = []
+    heavy: list[tuple[int, float]] = []
+
+    async def heavy_client(stop: float) -> None:
+        reader, writer = await asyncio.open_connection(HOST, server.port)
+        try:
+            while time.perf_counter() < stop:
+                began = time.perf_counter()
+                writer.write(heavy_request)
+                status, _ = await read_response(reader)
+                heavy.append((status, time.perf_counter() - began))
+        finally:
+            writer.close()
+
+    async def prober(stop: float) -> None:
+        await asyncio.sleep(0.5)  # the heavy requests are running
+        reader, writer = await asyncio.open_connection(HOST, server.port)
+        try:
+            while time.perf_counter() < stop:
+                began = time.perf_counter()
+                writer.write(probe)
+                await read_response(reader)
+                latencies.append(time.perf_counter() - began)
+                await asyncio.sleep(0.02)
+        finally:
+            writer.close()
+
+    async def scenario() -> None:
+        stop = time.perf_counter() + seconds
+        await asyncio.gather(prober(stop), *(heavy_client(stop) for _ in range(heavy_clients)))
+
+    asyncio.run(scenario())
+    latencies.sort()
+    return {"probes": len(latencies), "p50_ms": 1e3 * percentile(latencies, 50),
+            "p99_ms": 1e3 * percentile(latencies, 99), "max_ms": 1e3 * (latencies[-1] if latencies else math.nan),
+            "heavy": len(heavy), "heavy_ok": sum(1 for status, _ in heavy if status == 200),
+            "heavy_seconds": statistics.median(t for _, t in heavy) if heavy else math.nan, "seconds": seconds}
+
+
 def sigterm_under_load(server: Server, connections: int, after: float) -> dict:
     """Load the server, SIGTERM it after ``after`` s, and follow every request in flight at that moment.
 
@@ -345,6 +448,7 @@ def sigterm_under_load(server: Server, connections: int, after: float) -> dict:
         "in_flight": len(in_flight),
         "completed": ok,
         "failures": failures,
+        "lost": sum(1 for e in in_flight if e[3] is None),  # no HTTP answer: a reset or closed connection
         "slowest_s": max((e[2] - signalled_at[0] for e in in_flight), default=0.0),
         "before": sum(1 for e in events if e[2] <= signalled_at[0]),
         "exit_code": exit_code,
@@ -363,6 +467,8 @@ def run(duration: float = 20.0, connections: int = 64, warmup: float = 1.0, sigt
         problems = preflight(server)
         alone = unloaded(server)
         steady = steady_load(server, duration, connections, warmup)
+        production = production_vs_bare(server)
+        livez = livez_while_heavy(server)
         trials = [sigterm_under_load(server, connections, sigterm_after)]
     finally:
         stop_server(server)
@@ -374,7 +480,7 @@ def run(duration: float = 20.0, connections: int = 64, warmup: float = 1.0, sigt
         finally:
             stop_server(server)
     return {"preflight": problems, "unloaded": alone, "steady": steady, "shutdown": trials, "duration": duration,
-            "connections": connections}
+            "connections": connections, "production": production, "livez": livez}
 
 
 def verdict(result: dict) -> list[tuple[str, bool, str]]:
@@ -392,9 +498,11 @@ def verdict(result: dict) -> list[tuple[str, bool, str]]:
         ratio = row["p99_ms"] / row["p50_ms"] if row["p50_ms"] > 0 else float("inf")
         goals.append((f"p99 <= 3 x p50: {path}", ratio <= 3.0, f"{ratio:.2f}"))
     for number, trial in enumerate(shutdown, 1):
-        graceful = (trial["in_flight"] > 0 and trial["completed"] == trial["in_flight"]
-                    and trial["exit_code"] in (0, -signal.SIGTERM) and not trial["traceback"])
-        goals.append((f"SIGTERM under load, trial {number}: every in-flight request completes with 200, clean exit",
+        busy = trial["failures"].get("HTTP 503", 0)  # answered: heavy-request workers busy (Retry-After)
+        graceful = (trial["in_flight"] > 0 and trial["completed"] + busy == trial["in_flight"]
+                    and trial["lost"] == 0 and trial["exit_code"] in (0, -signal.SIGTERM) and not trial["traceback"])
+        goals.append((f"SIGTERM under load, trial {number}: every in-flight request answered (200, or 503 with "
+                      "Retry-After), none lost, clean exit",
                       graceful,
                       f"{trial['in_flight']} in flight at the signal, {trial['completed']} completed with 200 "
                       f"(the last {1e3 * trial['slowest_s']:.0f} ms after it), failed {trial['failures'] or 0}; "
@@ -410,9 +518,29 @@ def rows(result: dict) -> list[tuple[str, str]]:
     for path, row in steady["rows"].items():
         out.append((f"load {result['connections']} conns {result['duration']:.0f} s, {path}: req/s, p50, p99, max",
                     f"{row['rps']:.0f}, {row['p50_ms']:.1f} ms, {row['p99_ms']:.1f} ms, {row['max_ms']:.1f} ms"))
+    out += production_rows(result)
     for goal, met, detail in verdict(result):
         out.append((f"goal: {goal}", f"{'met' if met else 'NOT MET'} ({detail})"))
     return out
+
+
+def production_rows(result: dict) -> list[tuple[str, str]]:
+    """The production server's absolute requests/s beside the bare endpoint's, and /livez under heavy load."""
+    production, livez = result["production"], result["livez"]
+    service, bare = production["service"], production["bare"]
+    return [
+        (f"production server (uvloop, httptools), single-point blade-element, {production['connections']} conns: "
+         "req/s, p50, p99 (best of the rounds)",
+         f"{service['rps']:.0f}, {service['p50_ms']:.2f} ms, {service['p99_ms']:.2f} ms, errors {service['errors']}"),
+        ("bare FastAPI endpoint served the same way: req/s, p50, p99",
+         f"{bare['rps']:.0f}, {bare['p50_ms']:.2f} ms, {bare['p99_ms']:.2f} ms, errors {bare['errors']}"),
+        (f"service ÷ bare req/s, median of {production['rounds']} alternating rounds",
+         f"{production['ratio']:.2f} (rounds: {', '.join(f'{r:.2f}' for r in production['ratios'])})"),
+        (f"/livez while heavy requests run ({livez['seconds']:.0f} s, {livez['probes']} probes): p50, p99, max "
+         "(goal p99 < 50 ms)",
+         f"{livez['p50_ms']:.1f} ms, {livez['p99_ms']:.1f} ms, {livez['max_ms']:.1f} ms; {livez['heavy_ok']} of "
+         f"{livez['heavy']} heavy requests 200, {livez['heavy_seconds']:.2f} s each (median)"),
+    ]
 
 
 def main() -> None:
@@ -451,16 +579,17 @@ def main() -> None:
           + ", ".join(f"{path} {row['p50_ms']:.2f} / {row['p99_ms']:.2f}" for path, row in alone.items())
           + f"\n(with {args.connections} connections a request waits behind the others: p50 is about "
           f"{args.connections} / (req/s), not the service time)")
+    print()
+    for name, value in production_rows(result):
+        print(f"{name}: {value}")
     print("\ngoals (zero errors, zero dropped, p99 <= 3 x p50 for single-point requests, graceful SIGTERM):")
     goals = verdict(result)
     for goal, met, detail in goals:
         print(f"  [{'met' if met else 'NOT MET'}] {goal}: {detail}")
-    lost = sum(sum(t["failures"].values()) for t in result["shutdown"])
+    lost = sum(t["lost"] for t in result["shutdown"])
     if lost:
-        print(f"\n{lost} request(s) in flight at a SIGTERM were lost (connection reset): uvicorn's shutdown closes "
-              "every keep-alive connection on which it has no request cycle running, and a request still queued "
-              "in the socket (sent, not yet read by the single busy worker) is discarded with a RST. How many "
-              "depends on where the signal falls in uvicorn's 0.1 s tick relative to draining the queue.")
+        print(f"\n{lost} request(s) in flight at a SIGTERM were lost (connection reset): see the shutdown in "
+              "docs/deployment.md for what the drain covers (tests/api/test_shutdown.py finds none lost).")
     for trial in result["shutdown"]:
         if trial["traceback"]:
             print("\nserver stderr (tail):\n" + trial["stderr_tail"])

@@ -138,26 +138,17 @@ class BodyGuardMiddleware:
         if declared is not None and int(declared) and not json_body:
             await self._not_json(scope, receive, send)
             return
-        chunks, size, more = [], 0, True
-        loop = asyncio.get_running_loop()
-        deadline = loop.time() + self.body_timeout_seconds
-        while more:
-            try:
-                async with asyncio.timeout_at(deadline):
-                    message = await receive()
-            except TimeoutError:
-                await self._too_slow(scope, receive, send)
-                return
-            if message["type"] == "http.disconnect":
-                return
-            chunk = message.get("body", b"")
-            size += len(chunk)
-            if size > self.max_body_bytes:
-                await self._too_large(scope, receive, send)
-                return
-            chunks.append(chunk)
-            more = message.get("more_body", False)
-        body = chunks[0] if len(chunks) == 1 else b"".join(chunks)
+        try:
+            async with asyncio.timeout(self.body_timeout_seconds):  # one timer for the whole body
+                body = await self._read(receive)
+        except TimeoutError:
+            await self._too_slow(scope, receive, send)
+            return
+        if body is None:  # the client went away
+            return
+        if len(body) > self.max_body_bytes:
+            await self._too_large(scope, receive, send)
+            return
         if body and not json_body:
             await self._not_json(scope, receive, send)
             return
@@ -171,6 +162,20 @@ class BodyGuardMiddleware:
             return {"type": "http.request", "body": body, "more_body": False}
 
         await self.app(scope, replay, send)
+
+    async def _read(self, receive: Receive) -> bytes | None:
+        """The whole body, or its first bytes beyond ``max_body_bytes`` (then it is not read further), or None if
+        the client disconnected."""
+        chunks, size, more = [], 0, True
+        while more and size <= self.max_body_bytes:
+            message = await receive()
+            if message["type"] == "http.disconnect":
+                return None
+            chunk = message.get("body", b"")
+            size += len(chunk)
+            chunks.append(chunk)
+            more = message.get("more_body", False)
+        return chunks[0] if len(chunks) == 1 else b"".join(chunks)
 
     async def _too_slow(self, scope: Scope, receive: Receive, send: Send) -> None:
         response = problem_response(

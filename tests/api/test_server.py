@@ -188,7 +188,9 @@ def test_a_body_that_stops_arriving_is_answered_408(strict_server):
     with socket.create_connection(address, timeout=10) as connection:
         connection.sendall(b"POST /v1/axial/momentum HTTP/1.1\r\nHost: test\r\nContent-Type: application/json\r\n"
                            b"Content-Length: 100\r\n\r\n{\"thrust\": ")
-        answer = connection.recv(65536)
+        answer = b""
+        while chunk := connection.recv(65536):  # until the server closes: it answers with Connection: close
+            answer += chunk
     assert answer.startswith(b"HTTP/1.1 408"), answer[:200]
     assert b"/problems/request-timeout" in answer
 
