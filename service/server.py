@@ -134,17 +134,28 @@ class DrainingServer(uvicorn.Server):
         return getattr(getattr(self, "lifespan", None), "state", {}).get("lifecycle")
 
     def handle_exit(self, sig, frame) -> None:
-        lifecycle = self._lifecycle()
-        if self._drain_timer is not None or self.drain_seconds <= 0 or lifecycle is None or not self.started:
+        if self._drain_timer is not None or self.drain_seconds <= 0:
             if self._drain_timer is not None:
                 self._drain_timer.cancel()  # a second signal: stop now
             super().handle_exit(sig, frame)
             return
-        lifecycle.ready = False
-        lifecycle.draining = True
+        # A worker still starting drains too: the workers share one listening socket, and one that stopped
+        # accepting early would refuse connections for the others (refuse_new_connections).
         self._drain_timer = threading.Timer(self.drain_seconds, super().handle_exit, (sig, frame))
         self._drain_timer.daemon = True
         self._drain_timer.start()
+        self._mark_draining()
+
+    def _mark_draining(self) -> None:
+        lifecycle = self._lifecycle()
+        if lifecycle is not None:
+            lifecycle.ready = False
+            lifecycle.draining = True
+
+    async def startup(self, sockets: list[socket.socket] | None = None) -> None:
+        await super().startup(sockets)
+        if self._drain_timer is not None:  # the signal came while the app was starting
+            self._mark_draining()
 
     async def shutdown(self, sockets: list[socket.socket] | None = None) -> None:
         lifecycle = self._lifecycle()

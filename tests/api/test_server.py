@@ -115,15 +115,20 @@ def test_sigterm_finishes_in_flight_requests_and_exits_cleanly(server):
     assert b"Traceback" not in process.stderr.read()
 
 
-def test_sigterm_drains_before_shutting_down():
-    """During the drain after SIGTERM: /readyz answers 503 and responses ask the client to close."""
-    base, process = _start_server(ROTOR_DRAIN_SECONDS="3")
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_sigterm_drains_before_shutting_down(workers):
+    """During the drain after SIGTERM: /readyz answers 503 and responses ask the client to close, in one process
+    and in each of two workers (uvicorn's supervisor passes the signal on to both)."""
+    base, process = _start_server(ROTOR_DRAIN_SECONDS="3", ROTOR_WORKERS=workers)
     try:
         process.send_signal(signal.SIGTERM)
-        time.sleep(0.3)
-        ready = httpx.get(f"{base}/readyz", timeout=5)
-        assert ready.status_code == 503
-        assert ready.headers["connection"] == "close"
+        deadline = time.monotonic() + 2.5  # the supervisor passes signals on every 0.5 s; within the 3 s drain
+        while httpx.get(f"{base}/readyz", timeout=5).status_code == 200 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        for _ in range(6):  # each on a new connection, which either worker may take
+            ready = httpx.get(f"{base}/readyz", timeout=5)
+            assert ready.status_code == 503
+            assert ready.headers["connection"] == "close"
         answer = httpx.post(f"{base}/v1/axial/momentum", json={"thrust": 1e4, "radius": 4.0}, timeout=5)
         assert answer.status_code == 200  # still serving while draining
         assert process.wait(30) in (0, -signal.SIGTERM)
