@@ -126,15 +126,16 @@ async def test_a_client_that_goes_away_stops_the_work():
 
 
 async def test_a_request_the_server_cancels_stops_its_worker():
-    """At the end of the graceful-shutdown timeout the server cancels the requests still running."""
+    """At the end of the graceful-shutdown timeout the server cancels the requests still running: the worker is
+    stopped and the request answered 503 (service.http.middleware), not left to the server's bare 500."""
     settings = Settings(**HEAVY, heavy_workers=1)
     pool = execution.heavy_work(settings).start()
     first = pool.schedule(os.getpid).result()
     call = asyncio.ensure_future(_disconnecting(create_app(settings), *SLOW, after=3600))
     await asyncio.sleep(0.3)
     call.cancel()
-    with pytest.raises(asyncio.CancelledError):
-        await call
+    status, _ = await call
+    assert status == 503
     assert pool.schedule(os.getpid).result(timeout=60) != first
 
 

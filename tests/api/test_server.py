@@ -42,8 +42,13 @@ def _start_server(**env_extra: str) -> tuple[str, subprocess.Popen]:
         except httpx.TransportError:
             time.sleep(0.1)
     _stop(process)
-    output.seek(0)
-    pytest.fail(f"server did not start: {output.read().decode(errors='replace')[-2000:]}")
+    pytest.fail(f"server did not start: {_output(process).decode(errors='replace')[-2000:]}")
+
+
+def _output(process: subprocess.Popen) -> bytes:
+    """What the server has written to stdout and stderr so far."""
+    process.output.seek(0)
+    return process.output.read()
 
 
 def _stop(process: subprocess.Popen) -> None:
@@ -120,21 +125,114 @@ def test_sigterm_finishes_in_flight_requests_and_exits_cleanly(server):
     assert len(results[0].json()["ct"]) == 10_000
     # uvicorn shuts down gracefully, then re-raises the captured SIGTERM: exit status 0 or -SIGTERM
     assert process.wait(30) in (0, -signal.SIGTERM)
-    process.output.seek(0)
-    assert b"Traceback" not in process.output.read()
+    assert b"Traceback" not in _output(process)
 
 
-def test_sigterm_drains_before_shutting_down():
-    """During the drain after SIGTERM: /readyz answers 503 and responses ask the client to close."""
-    base, process = _start_server(ROTOR_DRAIN_SECONDS="3")
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_sigterm_drains_before_shutting_down(workers):
+    """During the drain after SIGTERM: /readyz answers 503 and responses ask the client to close, in one process
+    and in each of two workers (uvicorn's supervisor passes the signal on to both)."""
+    base, process = _start_server(ROTOR_DRAIN_SECONDS="3", ROTOR_WORKERS=workers)
     try:
         process.send_signal(signal.SIGTERM)
-        time.sleep(0.3)
-        ready = httpx.get(f"{base}/readyz", timeout=5)
-        assert ready.status_code == 503
-        assert ready.headers["connection"] == "close"
+        deadline = time.monotonic() + 2.5  # the supervisor passes signals on every 0.5 s; within the 3 s drain
+        while httpx.get(f"{base}/readyz", timeout=5).status_code == 200 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        for _ in range(6):  # each on a new connection, which either worker may take
+            ready = httpx.get(f"{base}/readyz", timeout=5)
+            assert ready.status_code == 503
+            assert ready.headers["connection"] == "close"
         answer = httpx.post(f"{base}/v1/axial/momentum", json={"thrust": 1e4, "radius": 4.0}, timeout=5)
         assert answer.status_code == 200  # still serving while draining
         assert process.wait(30) in (0, -signal.SIGTERM)
     finally:
         _stop(process)
+
+
+# --- the production server: httptools and uvloop, slow and idle clients, the concurrency cap ----------------------
+
+
+@pytest.fixture(scope="module")
+def strict_server():
+    """A server with short client timeouts and a concurrency cap of 3, to see each limit act."""
+    base, process = _start_server(ROTOR_HEADER_TIMEOUT_SECONDS="1", ROTOR_BODY_TIMEOUT_SECONDS="1",
+                                  ROTOR_KEEP_ALIVE_SECONDS="1", ROTOR_LIMIT_CONCURRENCY="3")
+    host, port = base.removeprefix("http://").split(":")
+    yield (host, int(port)), process
+    _stop(process)
+
+
+def _closed_by_server(connection: socket.socket) -> bool:
+    """Whether the server closes the connection (reads until EOF; a 10 s guard against a hang, not a timing)."""
+    connection.settimeout(10)
+    try:
+        while connection.recv(65536):
+            pass
+    except ConnectionResetError:
+        pass
+    except TimeoutError:
+        return False
+    return True
+
+
+def test_the_server_runs_on_uvloop_with_the_httptools_parser(strict_server):
+    _, process = strict_server
+    with open(f"/proc/{process.pid}/maps") as maps:  # the files the process has mapped, its compiled extensions too
+        mapped = maps.read()
+    assert "/uvloop/loop." in mapped and "/httptools/parser/" in mapped
+
+
+def test_a_connection_that_sends_nothing_is_closed(strict_server):
+    address, _ = strict_server
+    with socket.create_connection(address) as connection:
+        assert _closed_by_server(connection)
+
+
+def test_headers_sent_a_byte_at_a_time_are_cut_off(strict_server):
+    """Each byte disarms uvicorn's keep-alive timer; the header timeout counts from the request's first byte."""
+    address, _ = strict_server
+    with socket.create_connection(address) as connection:
+        try:
+            for byte in b"GET /livez HTTP/1.1\r\nHost: test\r\nX-Slow: " + b"a" * 200:
+                connection.sendall(bytes([byte]))
+                time.sleep(0.1)
+        except (BrokenPipeError, ConnectionResetError):
+            return  # closed while we were still sending
+        pytest.fail("the server read 20 s of header bytes without closing")
+
+
+def test_a_body_that_stops_arriving_is_answered_408(strict_server):
+    address, _ = strict_server
+    with socket.create_connection(address, timeout=10) as connection:
+        connection.sendall(b"POST /v1/axial/momentum HTTP/1.1\r\nHost: test\r\nContent-Type: application/json\r\n"
+                           b"Content-Length: 100\r\n\r\n{\"thrust\": ")
+        answer = b""
+        while chunk := connection.recv(65536):  # until the server closes: it answers with Connection: close
+            answer += chunk
+    assert answer.startswith(b"HTTP/1.1 408"), answer[:200]
+    assert b"/problems/request-timeout" in answer
+
+
+def test_an_idle_keep_alive_connection_is_closed(strict_server):
+    address, _ = strict_server
+    with socket.create_connection(address, timeout=10) as connection:
+        connection.sendall(b"GET /livez HTTP/1.1\r\nHost: test\r\n\r\n")
+        assert connection.recv(65536).startswith(b"HTTP/1.1 200")
+        assert _closed_by_server(connection)
+
+
+def test_beyond_the_concurrency_cap_uvicorn_answers_503(strict_server):
+    """Two keep-alive connections, each answered once and left open, and a third make three: the cap, so the
+    third's request is answered 503; once the two have closed, it is served."""
+    address, _ = strict_server
+    livez = b"GET /livez HTTP/1.1\r\nHost: test\r\n\r\n"
+    with socket.create_connection(address, timeout=10) as one, socket.create_connection(address, timeout=10) as two:
+        for connection in (one, two):
+            connection.sendall(livez)
+            assert connection.recv(65536).startswith(b"HTTP/1.1 200")
+        with socket.create_connection(address, timeout=10) as three:
+            three.sendall(livez)
+            assert three.recv(65536).startswith(b"HTTP/1.1 503")
+    with socket.create_connection(address, timeout=10) as alone:
+        alone.sendall(livez)
+        assert alone.recv(65536).startswith(b"HTTP/1.1 200")
