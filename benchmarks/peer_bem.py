@@ -40,6 +40,7 @@ dynbem's C_T has a bump of up to ~9 % that ours and the minimal numpy BEMT do no
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import math
 import os
@@ -261,25 +262,24 @@ def run_ours_forward(case: dict, repeats: int) -> list[dict]:
     grids = [(72, 24, 12)] + [(azimuths, radial, 1) for radial, azimuths in case["peer_grids"]]
     timings = []
     for azimuths, radial, harmonics in grids:
-        def one():
-            return forward_rotor(rotor, case["advance_ratio"], math.radians(case["collective_deg"]),
-                                 math.radians(case["theta_1c_deg"]), math.radians(case["theta_1s_deg"]),
-                                 lock_number=case["lock_number"], inflow_ratio=case["inflow_ratio"],
-                                 azimuth_points=azimuths, radial_points=radial, harmonics=harmonics,
-                                 diagnostics=False)
-
+        one = functools.partial(
+            forward_rotor, rotor, case["advance_ratio"], math.radians(case["collective_deg"]),
+            math.radians(case["theta_1c_deg"]), math.radians(case["theta_1s_deg"]), lock_number=case["lock_number"],
+            inflow_ratio=case["inflow_ratio"], azimuth_points=azimuths, radial_points=radial, harmonics=harmonics,
+            diagnostics=False)
         result = one()  # warm-up
         calls = 20
-
-        def calls_of_one():
-            for _ in range(calls):
-                one()
-
+        calls_of_one = functools.partial(_repeated, one, calls)
         timings.append({"azimuths": azimuths, "radial": radial, "harmonics": harmonics,
                         "per_call_s": min(_timed(calls_of_one) for _ in range(repeats)) / calls,
                         "per_call_cpu_s": min(_timed(calls_of_one, time.process_time) for _ in range(repeats)) / calls,
                         "converged": bool(np.all(result.converged))})
     return timings
+
+
+def _repeated(function, calls: int) -> None:
+    for _ in range(calls):
+        function()
 
 
 def forward_rows(ours: list[dict], peer: list[dict] | None) -> list[tuple[str, str]]:
@@ -297,8 +297,9 @@ def forward_rows(ours: list[dict], peer: list[dict] | None) -> list[tuple[str, s
                      f"{p['per_call_s'] * 1e6:.0f} us (CPU {p['per_call_cpu_s'] * 1e6:.0f} us)"))
         same = next((t for t in ours if (t["radial"], t["azimuths"]) == (p["radial"], p["azimuths"])), None)
         if same is not None:
-            rows.append((f"… ours harmonic on the same grid ÷ peer (ours also solves the flap equilibrium)",
-                         f"{same['per_call_s'] / p['per_call_s']:.2f} (CPU {same['per_call_cpu_s'] / p['per_call_cpu_s']:.2f})"))
+            wall, cpu = same["per_call_s"] / p["per_call_s"], same["per_call_cpu_s"] / p["per_call_cpu_s"]
+            rows.append(("… ours harmonic on the same grid ÷ peer (ours also solves the flap equilibrium)",
+                         f"{wall:.2f} (CPU {cpu:.2f})"))
     return rows
 
 
