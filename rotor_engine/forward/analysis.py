@@ -17,12 +17,13 @@ from typing import Any
 import numpy as np
 import scipy.optimize
 
-from rotor_engine.airfoils import mach_warning
+from rotor_engine.airfoils import LinearAirfoil, mach_warning
 from rotor_engine.axial.analysis import PointFailure
 from rotor_engine.dynamics import flap
 from rotor_engine.dynamics.flap import FlapProperties
 from rotor_engine.errors import ConvergenceError, OutsideValidityError, RotorEngineError
 from rotor_engine.forward import bet, closed_form
+from rotor_engine.forward import performance as energy
 from rotor_engine.forward import trim as trim_solver
 from rotor_engine.forward.closed_form import BladeProperties, closed_form_rotor
 from rotor_engine.inflow import linear
@@ -84,8 +85,10 @@ class ForwardAnalysis:
         Per point, whether the rotor's iteration converged (None for a trim: each point carries its own).
     iterations : int
         Iterations (residual evaluations) of the rotor's solve [-].
-    quantities : dict[str, float]
-        Scales of the answer: ``force`` ρA(ΩR)² [N], ``torque`` ρA(ΩR)²R [N·m], ``power`` ρA(ΩR)³ [W].
+    quantities : dict[str, Any]
+        What the answer reports beside the result: the scales ``force`` ρA(ΩR)² [N], ``torque`` ρA(ΩR)²R [N·m],
+        ``power`` ρA(ΩR)³ [W] (:func:`forward_rotor`); the inflow ``gradients`` and ``climb_inflow_ratio``
+        (:func:`momentum_inflow`).
     failures : tuple[tuple[int, str], ...]
         The speeds of a trim sweep that did not trim: (position among the speeds given, why).
     """
@@ -96,7 +99,7 @@ class ForwardAnalysis:
     warnings: tuple[str, ...] = ()
     converged: Any = None
     iterations: int = 0
-    quantities: dict[str, float] = field(default_factory=dict)
+    quantities: dict[str, Any] = field(default_factory=dict)
     failures: tuple[tuple[int, str], ...] = ()
 
 
@@ -623,3 +626,115 @@ def trim_notes(trim: str, target: str, tail_rotor: bool, kappa: float, flat_plat
         "airframe": f"fuselage drag ½ρV²f along the flight path (f = {flat_plate_area:g} m²), no fuselage lift "
         "or moments; tail-rotor thrust T_TR = Q/ℓ toward ψ = 90°, its power k_TR P_MR; P_req = (1 + k_TR)P_MR/η_m",
     }
+
+
+# --- momentum inflow and the energy method (notes §2.8–2.9, §2.13–2.14) -------------------------------------------
+
+#: The energy method's rule for hover (V = 0), checked per point before any work.
+AXIAL_DESCENT = "axial descent (V = 0, V_c < 0) is outside the energy method; use the descent models"
+
+_MOMENTUM_NOTES = {
+    "inflow": "Glauert's momentum inflow (notes §2.8–2.9): λ′ = λ_c + C_T/(2√(μ² + λ′²)), "
+    "λ_i = κ(λ′ − λ_c); Newton's method where the root is unique, else every real root of "
+    "(λ′ − λ_c)²(λ′² + μ²) = C_T²/4",
+    "distribution": "λ(x, ψ) = λ_c + λ_i(1 + k_x x cos ψ + k_y x sin ψ), ψ = 0 downwind",
+}
+
+
+def momentum_inflow(thrust_coefficient, advance_ratio, disk_angle, induced_power_factor: float = 1.0,
+                    inflow_model: str = "uniform") -> ForwardAnalysis:
+    """Glauert's momentum inflow and a linear model's inflow gradients (notes §2.8–2.9;
+    ``docs/physics/forward-performance.md``): :func:`glauert_inflow` and :func:`linear.linear_inflow_gradients` at
+    its λ, with the climb inflow λ_c = μ tan α.
+
+    Parameters
+    ----------
+    thrust_coefficient : array_like
+        C_T [-], > 0.
+    advance_ratio : array_like
+        μ [-], ≥ 0.
+    disk_angle : array_like
+        α of the disk from the flight path, positive nose-down [rad].
+    induced_power_factor : float
+        κ [-].
+    inflow_model : str
+        A key of ``linear.LINEAR_INFLOW_MODELS``.
+
+    Returns
+    -------
+    ForwardAnalysis
+        ``result`` the :class:`~rotor_engine.inflow.glauert.GlauertInflow`; ``quantities`` the ``gradients``
+        (k_x, k_y) and ``climb_inflow_ratio`` λ_c [-]; ``flags`` both models' codes.
+    """
+    found = glauert_inflow(thrust_coefficient, advance_ratio, disk_angle, induced_power_factor)
+    gradients = linear.linear_inflow_gradients(inflow_model, advance_ratio, found.inflow_ratio)
+    notes = {"inflow": _MOMENTUM_NOTES["inflow"],
+             "inflow_gradients": linear.LINEAR_INFLOW_MODELS[inflow_model].reference,
+             "distribution": _MOMENTUM_NOTES["distribution"]}
+    climb = advance_ratio * np.tan(disk_angle)  # λ_c = μ tan α
+    return ForwardAnalysis(found, notes, tuple(found.warnings) + tuple(gradients.warnings), (), found.converged,
+                           found.iterations, {"gradients": gradients, "climb_inflow_ratio": climb})
+
+
+def energy_method_checks(speed, climb_rate) -> list[PointFailure]:
+    """The energy method's one rule on the operating points (``docs/physics/forward-performance.md``): no axial
+    descent, V = 0 [m/s] with V_c < 0 [m/s]."""
+    speed, climb_rate = np.broadcast_arrays(np.asarray(speed, dtype=float), np.asarray(climb_rate, dtype=float))
+    return [PointFailure("climb_rate", (speed == 0.0) & (climb_rate < 0.0), AXIAL_DESCENT)]
+
+
+def profile_drag_note(rotor: Rotor, profile_drag_coefficient: float) -> str:
+    """How the energy method's C_d0 [-] was found from the rotor's airfoil (notes §2.2)."""
+    airfoil = rotor.airfoil
+    if isinstance(airfoil, LinearAirfoil) and airfoil.drag_coefficients[1:] == (0.0, 0.0):
+        return f"C_d0 = {profile_drag_coefficient:.6g}, the airfoil's constant drag coefficient"
+    return (
+        f"C_d0 = {profile_drag_coefficient:.6g}: the airfoil's drag at 0.75R and the mean angle of attack of hover "
+        "at sea level, α₀ + 6C_T/(σa) with C_T = W/(ρ₀A(ΩR)²), ρ₀ = 1.225 kg/m³ (notes §2.2); constant with speed"
+    )
+
+
+def power_notes(helicopter: energy.Helicopter, profile_drag: str) -> dict[str, str]:
+    """The notes naming the energy method's power terms (notes §2.13); ``profile_drag`` as
+    :func:`profile_drag_note`."""
+    return {
+        "power": "energy method (notes §2.13): P_req = (1 + k_TR)P_MR/η_m, P_MR = induced + profile + parasite + "
+        "climb power, T = W",
+        "induced_power": "κWv_i, v_i from Glauert's momentum inflow with the disk level (λ_c = 0): v_i⁴ + V²v_i² = "
+        "v_h⁴; in a hover climb axial momentum, v = −V_c/2 + √(V_c²/4 + v_h²)",
+        "profile_power": f"(σC_d0/8)ρA(ΩR)³F_0(μ), {helicopter.profile_model}: F_0 = {helicopter.profile.description}",
+        "profile_drag": profile_drag,
+        "parasite_power": "½ρfV³, f the equivalent flat-plate area",
+        "climb_power": "WV_c",
+    }
+
+
+def power_required(helicopter: energy.Helicopter, speed, air_density: float, climb_rate=0.0, *,
+                   speed_of_sound: float | None = None, profile_drag: str = "") -> ForwardAnalysis:
+    """Power required by the energy method (notes §2.13; ``docs/physics/forward-performance.md``):
+    :func:`energy.power_required` at the speeds V [m/s] and climb rates V_c [m/s], ρ [kg/m^3], c [m/s]."""
+    result = energy.power_required(helicopter, speed, air_density, climb_rate, speed_of_sound=speed_of_sound)
+    return ForwardAnalysis(result, power_notes(helicopter, profile_drag), tuple(result.warnings))
+
+
+def performance(helicopter: energy.Helicopter, altitude: float = 0.0, temperature_offset: float = 0.0, *,
+                profile_drag: str = "", atmosphere_note: str = "") -> ForwardAnalysis:
+    """Hover power, best speeds, maximum speed and climb, ceilings by the energy method (notes §2.13–2.14;
+    ``docs/physics/forward-performance.md``): :func:`energy.performance` at the ISA altitude [m] and temperature
+    offset [K]."""
+    result = energy.performance(helicopter, altitude, temperature_offset)
+    notes = {
+        **power_notes(helicopter, profile_drag),
+        "speeds": "level flight: best endurance where P_req is least, best range where P_req/V is least "
+        "(V dP/dV = P), maximum speed the largest V with P_req = P_a (μ ∈ [0, 1] scanned, then Chandrupatla's root "
+        "finder on the analytic dP/dV)",
+        "atmosphere": atmosphere_note,
+    }
+    if helicopter.available_power_sea_level is not None:
+        notes["climb"] = "ROC = (P_a η_m/(1 + k_TR) − P_MR,level(V))/W, largest at the best-endurance speed"
+        notes["ceilings"] = (
+            "P_a = P_a,SL(ρ/ρ₀)^n, ρ₀ = 1.225 kg/m³; hover (OGE): P_req(0) = P_a; absolute: best ROC = 0; service: "
+            "best ROC = 0.508 m/s; Brent's method on [0, 20 km] of the ICAO standard atmosphere (geometric altitude) "
+            f"with ΔT = {temperature_offset:g} K"
+        )
+    return ForwardAnalysis(result, notes, tuple(result.warnings))

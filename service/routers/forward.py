@@ -9,8 +9,8 @@ import numpy as np
 from fastapi import Query, Request
 
 from rotor_engine import atmosphere
-from rotor_engine.airfoils import LinearAirfoil
 from rotor_engine.errors import RotorEngineError
+from rotor_engine.forward import analysis
 from rotor_engine.forward import performance as energy
 from rotor_engine.inflow import glauert, linear
 from rotor_engine.rotor import Rotor
@@ -54,8 +54,6 @@ WARNING_TEXTS = {
     energy.COMPRESSIBILITY: "advancing-tip Mach number (1 + μ)ΩR/c above 0.9: compressibility is not modelled",
     energy.SPEED_SEARCH_LIMIT: "a speed search reached μ = 1: that speed is null or the search limit",
 }
-#: The energy method's rule for hover (V = 0), checked per point before any work.
-AXIAL_DESCENT = "axial descent (V = 0, V_c < 0) is outside the energy method; use the descent models"
 #: Engine Helicopter arguments → the request field that carries them.
 HELICOPTER_FIELDS = {
     "radius": "helicopter.main_rotor.radius",
@@ -97,7 +95,7 @@ def engine_helicopter(spec: HelicopterSpec, airfoils: dict | None, cache: RotorC
         if error.parameter:
             error.parameter = HELICOPTER_FIELDS.get(error.parameter, f"helicopter.{error.parameter}")
         raise
-    return helicopter, _profile_drag_note(rotor, helicopter.profile_drag_coefficient)
+    return helicopter, analysis.profile_drag_note(rotor, helicopter.profile_drag_coefficient)
 
 
 def _main_rotor(spec: HelicopterSpec, airfoils: dict | None, cache: RotorCache) -> Rotor:
@@ -118,16 +116,6 @@ def _moved(field: str) -> str:
     return "helicopter.main_" + field if field == "rotor" or field.startswith("rotor.") else field
 
 
-def _profile_drag_note(rotor: Rotor, cd0: float) -> str:
-    airfoil = rotor.airfoil
-    if isinstance(airfoil, LinearAirfoil) and airfoil.drag_coefficients[1:] == (0.0, 0.0):
-        return f"C_d0 = {cd0:.6g}, the airfoil's constant drag coefficient"
-    return (
-        f"C_d0 = {cd0:.6g}: the airfoil's drag at 0.75R and the mean angle of attack of hover at sea level, "
-        "α₀ + 6C_T/(σa) with C_T = W/(ρ₀A(ΩR)²), ρ₀ = 1.225 kg/m³ (notes §2.2); constant with speed"
-    )
-
-
 def _helicopter_answer(helicopter: energy.Helicopter, air) -> dict:
     return {
         "weight": helicopter.weight,
@@ -135,19 +123,6 @@ def _helicopter_answer(helicopter: energy.Helicopter, air) -> dict:
         "solidity": helicopter.solidity,
         "profile_drag_coefficient": helicopter.profile_drag_coefficient,
         "atmosphere": convert.atmosphere_out(air),
-    }
-
-
-def _power_models(helicopter: energy.Helicopter, profile_drag: str) -> dict[str, str]:
-    return {
-        "power": "energy method (notes §2.13): P_req = (1 + k_TR)P_MR/η_m, P_MR = induced + profile + parasite + "
-        "climb power, T = W",
-        "induced_power": "κWv_i, v_i from Glauert's momentum inflow with the disk level (λ_c = 0): v_i⁴ + V²v_i² = "
-        "v_h⁴; in a hover climb axial momentum, v = −V_c/2 + √(V_c²/4 + v_h²)",
-        "profile_power": f"(σC_d0/8)ρA(ΩR)³F_0(μ), {helicopter.profile_model}: F_0 = {helicopter.profile.description}",
-        "profile_drag": profile_drag,
-        "parasite_power": "½ρfV³, f the equivalent flat-plate area",
-        "climb_power": "WV_c",
     }
 
 
@@ -174,39 +149,29 @@ async def forward_inflow(body: InflowRequest, request: Request, units: UnitSyste
     screen = sweeps.screen(points, sweep)
     ct, mu, degrees = (screen.select(value) for value in (body.ct, body.advance_ratio, body.disk_angle))
     alpha = np.radians(degrees)
-    momentum, gradients = await compute(
-        settings, points, _inflow, ct, mu, alpha, body.induced_power_factor, body.inflow_model
+    found = await compute(
+        settings, points, analysis.momentum_inflow, ct, mu, alpha, body.induced_power_factor, body.inflow_model
     )
+    momentum = found.result
     roots, unique = _root_lists(momentum.roots, sweep)
     return convert.finish(
         InflowResponse(
             **screen.answer(),
             **screen.fields(momentum, _MOMENTUM_FIELDS),
-            **screen.fields(gradients, _GRADIENT_FIELDS),
+            **screen.fields(found.quantities["gradients"], _GRADIENT_FIELDS),
             ct=screen.values(ct),
             advance_ratio=screen.values(mu),
             disk_angle=screen.values(degrees),
-            climb_inflow_ratio=screen.values(mu * np.tan(alpha)),  # λ_c = μ tan α
+            climb_inflow_ratio=screen.values(found.quantities["climb_inflow_ratio"]),
             roots=screen.spread(roots),
             momentum_unique=screen.labels(unique),
-            converged=screen.labels(momentum.converged),
-            iterations=momentum.iterations,
-            models={
-                "inflow": "Glauert's momentum inflow (notes §2.8–2.9): λ′ = λ_c + C_T/(2√(μ² + λ′²)), "
-                "λ_i = κ(λ′ − λ_c); Newton's method where the root is unique, else every real root of "
-                "(λ′ − λ_c)²(λ′² + μ²) = C_T²/4",
-                "inflow_gradients": linear.LINEAR_INFLOW_MODELS[body.inflow_model].reference,
-                "distribution": "λ(x, ψ) = λ_c + λ_i(1 + k_x x cos ψ + k_y x sin ψ), ψ = 0 downwind",
-            },
-            warnings=warnings(momentum.warnings + gradients.warnings),
+            converged=screen.labels(found.converged),
+            iterations=found.iterations,
+            models=found.notes,
+            warnings=warnings(found.flags),
         ),
         units,
     )
-
-
-def _inflow(ct, mu, alpha, kappa: float, model: str):
-    momentum = glauert.glauert_inflow(ct, mu, alpha, kappa)
-    return momentum, linear.linear_inflow_gradients(model, mu, momentum.inflow_ratio)
 
 
 def _root_lists(roots, sweep: bool) -> tuple[list[list[float]], np.ndarray]:
@@ -243,40 +208,35 @@ async def forward_power(body: PowerRequest, request: Request, units: UnitSystem 
     """Induced, profile, parasite and climb power and the power required, per airspeed (notes §2.13)."""
     settings = settings_of(request)
     points, sweep = convert.check_sweep(settings.max_sweep_points, speed=body.speed, climb_rate=body.climb_rate)
-    screen = sweeps.screen(points, sweep, [_axial_descent(body)])
+    checks = analysis.energy_method_checks(body.speed, body.climb_rate)
+    screen = sweeps.screen(points, sweep, sweeps.engine_checks(checks, {"climb_rate": np.asarray(body.climb_rate,
+                                                                                                 dtype=float)}))
     air = convert.air_state(body.atmosphere)
     helicopter, profile_drag = engine_helicopter(body.helicopter, body.airfoils, rotors_of(request))
     speed, climb_rate = screen.select(body.speed), screen.select(body.climb_rate)
-    result = await compute(
+    found = await compute(
         settings,
         points,
-        energy.power_required,
+        analysis.power_required,
         helicopter,
         speed,
         air.density,
         climb_rate,
         speed_of_sound=air.speed_of_sound,
+        profile_drag=profile_drag,
     )
     return convert.finish(
         PowerResponse(
             **screen.answer(),
-            **screen.fields(result, _POWER_FIELDS),
+            **screen.fields(found.result, _POWER_FIELDS),
             **_helicopter_answer(helicopter, air),
             speed=screen.values(speed),
             climb_rate=screen.values(climb_rate),
-            models=_power_models(helicopter, profile_drag),
-            warnings=warnings(result.warnings),
+            models=found.notes,
+            warnings=warnings(found.flags),
         ),
         units,
     )
-
-
-def _axial_descent(body: PowerRequest) -> sweeps.Check:
-    """The energy method's one rule on the operating points: no axial descent (V = 0 with V_c < 0)."""
-    speed, climb_rate = np.broadcast_arrays(
-        np.asarray(body.speed, dtype=float), np.asarray(body.climb_rate, dtype=float)
-    )
-    return sweeps.Check("climb_rate", climb_rate, (speed == 0.0) & (climb_rate < 0.0), AXIAL_DESCENT)
 
 
 # --- POST /v1/forward/performance ----------------------------------------------------------------------------------
@@ -310,36 +270,20 @@ async def forward_performance(
     altitude, offset, air_note = _standard_air(body.atmosphere, air)
     helicopter, profile_drag = engine_helicopter(body.helicopter, body.airfoils, rotors_of(request))
     # each speed search scans SPEED_GRID_POINTS speeds, and every ceiling repeats them: a sweep's work
-    result = await compute(settings, energy.SPEED_GRID_POINTS, energy.performance, helicopter, altitude, offset)
+    found = await compute(settings, energy.SPEED_GRID_POINTS, analysis.performance, helicopter, altitude, offset,
+                          profile_drag=profile_drag, atmosphere_note=air_note)
+    result = found.result
     return convert.finish(
         PerformanceResponse(
             **convert.fields(result, False, _PERFORMANCE_FIELDS),
             **{name: _defined(getattr(result, name)) for name in _POWER_LIMITED},
             **{name: _defined(getattr(result.ceilings, name, None)) for name in _CEILINGS},
             **_helicopter_answer(helicopter, air),
-            models=_performance_models(helicopter, profile_drag, offset, air_note),
-            warnings=warnings(result.warnings),
+            models=found.notes,
+            warnings=warnings(found.flags),
         ),
         units,
     )
-
-
-def _performance_models(helicopter: energy.Helicopter, profile_drag: str, offset: float, air: str) -> dict[str, str]:
-    models = {
-        **_power_models(helicopter, profile_drag),
-        "speeds": "level flight: best endurance where P_req is least, best range where P_req/V is least "
-        "(V dP/dV = P), maximum speed the largest V with P_req = P_a (μ ∈ [0, 1] scanned, then Chandrupatla's root "
-        "finder on the analytic dP/dV)",
-        "atmosphere": air,
-    }
-    if helicopter.available_power_sea_level is not None:
-        models["climb"] = "ROC = (P_a η_m/(1 + k_TR) − P_MR,level(V))/W, largest at the best-endurance speed"
-        models["ceilings"] = (
-            "P_a = P_a,SL(ρ/ρ₀)^n, ρ₀ = 1.225 kg/m³; hover (OGE): P_req(0) = P_a; absolute: best ROC = 0; service: "
-            "best ROC = 0.508 m/s; Brent's method on [0, 20 km] of the ICAO standard atmosphere (geometric altitude) "
-            f"with ΔT = {offset:g} K"
-        )
-    return models
 
 
 def _defined(value) -> float | None:

@@ -218,3 +218,19 @@ def test_trim_failure_reason_lists_the_residuals():
     assert analysis.trim_failure_reason("no trim", (0.5, -1e-3)) == (
         "no trim; residuals where the solver stopped: [0.5, -0.001]")
     assert analysis.trim_failure_reason("no trim", ()) == "no trim"
+
+
+def test_momentum_inflow_meets_glauerts_equation_and_reports_the_climb_inflow():
+    # forward-performance.md: λ′ = λ_c + C_T/(2√(μ² + λ′²)), λ_c = μ tan α, λ_i = κ(λ′ − λ_c), λ = λ_c + λ_i
+    ct, mu, alpha, kappa = 0.0065, np.array([0.05, 0.2, 0.35]), deg(np.array([-4.0, 2.0, 8.0])), 1.15
+    found = analysis.momentum_inflow(ct, mu, alpha, kappa, "drees")
+    lam_c = found.quantities["climb_inflow_ratio"]
+    assert lam_c == pytest.approx(mu * np.tan(alpha), rel=1e-15)
+    ideal = lam_c + (found.result.inflow_ratio - lam_c) / kappa  # λ′
+    assert ideal == pytest.approx(lam_c + ct / (2.0 * np.sqrt(mu**2 + ideal**2)), rel=1e-12)
+    assert found.converged.all() and set(found.notes) == {"inflow", "inflow_gradients", "distribution"}
+
+
+def test_energy_method_refuses_axial_descent_only():
+    (failure,) = analysis.energy_method_checks([0.0, 0.0, 10.0], [-2.0, 2.0, -2.0])
+    assert failure.parameter == "climb_rate" and failure.invalid.tolist() == [True, False, False]
