@@ -37,6 +37,7 @@ from rotor_engine import airfoils as _airfoils
 from ..errors import ConvergenceError, OutsideValidityError, RotorEngineError, offending_indices
 from ..inflow.glauert import glauert_inflow
 from ..inflow.linear import LINEAR_INFLOW_MODELS, WAKE_SKEW_REVERSED, linear_inflow_gradients, wake_skew_angle
+from ..numerics.grids import per_rotor
 from ..numerics.harmonics import (
     EXTRA_POINTS,
     POINTS_PER_HARMONIC,
@@ -306,6 +307,10 @@ class _Options:
     lift_slope: float
     linear_lift: bool  # C_l = aα exactly (the notes' section)
     fixed_gain: bool  # linear lift and no Prandtl factor: F_z = G(U_Tθ − U_P) with G fixed by the grid
+    twist_reference: float  # twist(0.75) [rad]
+    twist_tip: float  # twist(1) − twist(0.75) [rad]
+    twist_root: float  # twist(0.75) − twist(0) [rad]
+    chord_scale: float  # b/(πRσ): σ(x)/σ = chord_scale·c(x)
 
 
 @dataclass(frozen=True)
@@ -376,11 +381,23 @@ def _points(advance_ratio, collective, theta_1c, theta_1s, lock_number, flap_fre
     return _Points(*rows), shape
 
 
-def _options(rotor, *, inflow_ratio, shaft_angle, induced_power_factor, inflow_model, inflow_plane,
-             reversed_flow, drag, tip_loss, azimuth_points, radial_points, harmonics, tip_mach, stall_angle,
-             diagnostics, maps, tolerance, max_iterations) -> _Options:
+def _options(rotor, **settings) -> _Options:
+    """The checked model choices, kept with the rotor (:func:`~rotor_engine.numerics.grids.per_rotor`) for each
+    set of settings: they depend on the rotor and the settings only, and a sweep of single-point calls (trim, the
+    API) repeats them. Settings that cannot be hashed are checked afresh."""
     if not isinstance(rotor, Rotor):
         raise RotorEngineError("rotor must be a Rotor", parameter="rotor")
+    try:  # the type too: 12.0 == 12 but only the integer is a valid count
+        key = ("forward bet", *((name, type(value), value) for name, value in settings.items()))
+        hash(key)
+    except TypeError:
+        return _checked_options(rotor, **settings)
+    return per_rotor(rotor, key, lambda: _checked_options(rotor, **settings))
+
+
+def _checked_options(rotor, *, momentum, angle_given, induced_power_factor, inflow_model, inflow_plane,
+                     reversed_flow, drag, tip_loss, azimuth_points, radial_points, harmonics, tip_mach, stall_angle,
+                     diagnostics, maps, tolerance, max_iterations) -> _Options:
     _registry_key(inflow_model, LINEAR_INFLOW_MODELS, "inflow_model")
     _registry_key(inflow_plane, PLANES, "inflow_plane")
     drag_model = _registry_key(drag, DRAG_MODELS, "drag")
@@ -389,11 +406,10 @@ def _options(rotor, *, inflow_ratio, shaft_angle, induced_power_factor, inflow_m
     basis = fourier_basis(harmonics, _count(azimuth_points, "azimuth_points", 1))
     segments = 3 if tip_model.effective_radius is not None else 2
     radial_points = _count(radial_points, "radial_points", 4 * segments)
-    momentum = inflow_ratio is None
-    if momentum and shaft_angle is None:
+    if momentum and not angle_given:
         raise RotorEngineError("give either inflow_ratio (prescribed inflow) or shaft_angle (momentum inflow)",
                                parameter="inflow_ratio")
-    if inflow_model != "uniform" and shaft_angle is None:
+    if inflow_model != "uniform" and not angle_given:
         raise RotorEngineError(f"the {inflow_model} inflow distribution needs the plane angle (shaft_angle) to split "
                                "the inflow into its climb and induced parts", parameter="shaft_angle")
     if not (np.isfinite(induced_power_factor) and induced_power_factor > 0.0):
@@ -415,11 +431,15 @@ def _options(rotor, *, inflow_ratio, shaft_angle, induced_power_factor, inflow_m
     return _Options(
         rotor=rotor, basis=basis, radial_points=radial_points, reversed_flow=bool(reversed_flow), drag=drag_model,
         tip_loss=tip_model, inflow_model=inflow_model, inflow_plane=inflow_plane, momentum=momentum,
-        angle_given=shaft_angle is not None, induced_power_factor=float(induced_power_factor),
+        angle_given=angle_given, induced_power_factor=float(induced_power_factor),
         tip_mach=None if tip_mach is None else float(tip_mach), stall_angle=float(stall_angle),
         diagnostics=bool(diagnostics), maps=bool(maps), tolerance=float(tolerance),
         max_iterations=_count(max_iterations, "max_iterations", 1), lift_slope=lift_slope, linear_lift=linear_lift,
         fixed_gain=linear_lift and tip_model.factor is None,
+        twist_reference=rotor.twist(REFERENCE_STATION),
+        twist_tip=rotor.twist(1.0) - rotor.twist(REFERENCE_STATION),
+        twist_root=rotor.twist(REFERENCE_STATION) - rotor.twist(0.0),
+        chord_scale=rotor.blade_count / (np.pi * rotor.radius * rotor.solidity),
     )
 
 
@@ -465,17 +485,22 @@ class _Grid:
     linear: _LinearMoments | None
 
 
-def _segment_edges(x0: float, mu: np.ndarray, sin_psi: np.ndarray, upper: np.ndarray, betz: bool) -> list:
-    """Segment ends in x per (point, azimuth): split at the reversed-flow boundary x_b = −μ sin ψ where it lies on
-    the blade (else at the middle of the lifting span) and, with Betz, at B."""
+def _segment_edges(x0: float, mu: np.ndarray, sin_psi: np.ndarray, upper: np.ndarray, betz: bool) -> np.ndarray:
+    """Segment ends in x per (point, azimuth), shape (P, N, S + 1): split at the reversed-flow boundary
+    x_b = −μ sin ψ where it lies on the blade (else at the middle of the lifting span) and, with Betz, at B."""
     xb = -mu[:, None] * sin_psi[None, :]
     inside = (xb > x0 + SPLIT_MARGIN) & (xb < 1.0 - SPLIT_MARGIN)  # closer to an end: the reversed strip is negligible
     split = np.where(inside, xb, 0.5 * (x0 + upper[:, None]))
-    lower = np.full(xb.shape, x0)
+    edges = np.empty(xb.shape + (4 if betz else 3,))
+    edges[..., 0] = x0
+    edges[..., -1] = 1.0
     if not betz:
-        return [lower, split, np.ones_like(xb)]
-    b = np.broadcast_to(upper[:, None], xb.shape)
-    return [lower, np.minimum(split, b), np.maximum(split, b), np.ones_like(xb)]
+        edges[..., 1] = split
+    else:
+        b = upper[:, None]
+        np.minimum(split, b, out=edges[..., 1])
+        np.maximum(split, b, out=edges[..., 2])
+    return edges
 
 
 def _radial(*factors) -> np.ndarray:
@@ -484,27 +509,38 @@ def _radial(*factors) -> np.ndarray:
     return np.einsum(subscripts, *factors)
 
 
+@lru_cache(maxsize=16)
+def _unit_stations(radial_points: int, segments: int, prandtl: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The grid's stations on unit segments: nodes t and weights of each segment's Gauss rule side by side, and the
+    segment each belongs to, shape (X,) each (read-only). The segments share the points as evenly as they can; with
+    Prandtl's factor the last one maps t to 1 − (1 − t)², whose Jacobian 2(1 − t) makes F ∝ √(1 − x) smooth in t."""
+    counts = [radial_points // segments + (k < radial_points % segments) for k in range(segments)]
+    nodes, weights = [], []
+    for k, count in enumerate(counts):
+        t, wt = _gauss_unit(count)
+        if k == segments - 1 and prandtl:
+            t, wt = 1.0 - (1.0 - t) ** 2, 2.0 * (1.0 - t) * wt  # x = lo + L(1 − (1 − t)²)
+        nodes.append(t)
+        weights.append(wt)
+    segment = np.repeat(np.arange(segments), counts)
+    nodes, weights = np.concatenate(nodes), np.concatenate(weights)
+    for array in (nodes, weights, segment):
+        array.setflags(write=False)
+    return nodes, weights, segment
+
+
 def _stations(options: _Options, points: _Points, upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Gauss–Legendre stations and weights, shape (P, N, X), on the segments of :func:`_segment_edges`."""
-    edges = _segment_edges(options.rotor.root_cutout, points.mu, options.basis.sin, upper,
-                           options.tip_loss.effective_radius is not None)
-    segments = len(edges) - 1
-    counts = [options.radial_points // segments + (k < options.radial_points % segments) for k in range(segments)]
-    shape = edges[0].shape + (options.radial_points,)
-    x, weight = np.empty(shape), np.empty(shape)
-    start = 0
-    for k, count in enumerate(counts):
-        nodes, weights = _gauss_unit(count)
-        if k == segments - 1 and options.tip_loss.factor is not None:
-            # Prandtl's F ∝ √(1 − x) at the tip: x = lo + L(1 − (1 − t)²) makes the integrand smooth in t
-            nodes, weights = 1.0 - (1.0 - nodes) ** 2, 2.0 * (1.0 - nodes) * weights
-        length = (edges[k + 1] - edges[k])[..., None]
-        part = slice(start, start + count)
-        np.multiply(length, nodes, out=x[..., part])
-        x[..., part] += edges[k][..., None]
-        np.multiply(length, weights, out=weight[..., part])
-        start += count
-    return x, weight
+    betz = options.tip_loss.effective_radius is not None
+    edges = _segment_edges(options.rotor.root_cutout, points.mu, options.basis.sin, upper, betz)
+    nodes, weights, segment = _unit_stations(options.radial_points, edges.shape[-1] - 1,
+                                             options.tip_loss.factor is not None)
+    lower = edges[..., segment]
+    length = edges[..., segment + 1]
+    length -= lower  # each station's segment length L
+    x = length * nodes
+    x += lower  # x = lo + Lt
+    return x, length * weights
 
 
 def _grid(options: _Options, points: _Points, upper: np.ndarray) -> _Grid:
@@ -519,9 +555,9 @@ def _grid(options: _Options, points: _Points, upper: np.ndarray) -> _Grid:
         w[w == 0.0] = 1.0  # only at zero-length segments (x_b = B), whose weights vanish
         lift = (x < upper[:, None, None]).astype(float)
     # local solidity over the rotor's: σ(x)/σ = b c(x)/(πRσ)
-    solidity_weight = rotor.chord(x) * (weight * (rotor.blade_count / (np.pi * rotor.radius * rotor.solidity)))
+    solidity_weight = rotor.chord(x) * (weight * options.chord_scale)
     theta = rotor.twist(x)
-    theta += (points.collective[:, None] - rotor.twist(REFERENCE_STATION) + points.theta_1c[:, None] * basis.cos
+    theta += (points.collective[:, None] - options.twist_reference + points.theta_1c[:, None] * basis.cos
               + points.theta_1s[:, None] * basis.sin)[..., None]  # θ_con = θ_0.75 + Δtwist + θ₁c cos ψ + θ₁s sin ψ
     mach = None
     if options.tip_mach is not None:
@@ -924,7 +960,7 @@ def _angle_at(options: _Options, points: _Points, flap: np.ndarray, inflow: _Inf
     beta, beta_dot = evaluate(options.basis, flap[:, None, :], psi)
     s, c = np.sin(psi), np.cos(psi)
     pitch_psi = points.theta_1c[:, None] * c + points.theta_1s[:, None] * s - points.kp[:, None] * beta
-    pitch_x = points.collective[:, None] + rotor.twist(x) - rotor.twist(REFERENCE_STATION)
+    pitch_x = points.collective[:, None] + rotor.twist(x) - options.twist_reference
     offset = inflow.mean[:, None] + mu * c * beta  # U_P = offset + x·rate
     rate = inflow.gradient(s, c) + beta_dot
     ut = x[:, None, :] + (mu * s)[..., None]
@@ -1002,10 +1038,10 @@ def _retreating_rows(harmonics: int) -> tuple[np.ndarray, np.ndarray, float, flo
 def _retreating_tip(options: _Options, points: _Points, flap: np.ndarray, inflow: _Inflow) -> np.ndarray:
     """α(1, 270°) = θ − U_P/U_T of the solution, as :func:`_angle_at` gives it at that one station (−inf where
     U_T = 1 − μ ≤ 0.05), NaN for μ ≥ 1 (U_T ≤ 0)."""
-    rotor, mu = options.rotor, points.mu
+    mu = points.mu
     values, slopes, s, c = _retreating_rows(options.basis.harmonics)
     beta, beta_dot = flap @ values, flap @ slopes
-    pitch = (points.collective + (rotor.twist(1.0) - rotor.twist(REFERENCE_STATION)) + points.theta_1c * c
+    pitch = (points.collective + options.twist_tip + points.theta_1c * c
              + points.theta_1s * s - points.kp * beta)
     up = inflow.mean + mu * c * beta + inflow.gradient(s, c)[:, 0] + beta_dot  # U_P at x = 1
     ut = 1.0 + mu * s
@@ -1182,7 +1218,7 @@ def forward_rotor(
         The Newton iteration did not meet ``tolerance`` within ``max_iterations``.
     """
     options = _options(
-        rotor, inflow_ratio=inflow_ratio, shaft_angle=shaft_angle,
+        rotor, momentum=inflow_ratio is None, angle_given=shaft_angle is not None,
         induced_power_factor=induced_power_factor, inflow_model=inflow_model, inflow_plane=inflow_plane,
         reversed_flow=reversed_flow, drag=drag, tip_loss=tip_loss, azimuth_points=azimuth_points,
         radial_points=radial_points, harmonics=harmonics, tip_mach=tip_mach, stall_angle=stall_angle,
@@ -1200,7 +1236,7 @@ def _result(options: _Options, points: _Points, shape: tuple[int, ...], blocks: 
     flap = flat["flap"]
     b0, b1c, b1s = flap[:, 0], flap[:, 1], flap[:, 2]
     moment_scale = -rotor.solidity * options.lift_slope / (2.0 * points.lock_number) * (points.flap_frequency**2 - 1.0)
-    twist_root = rotor.twist(REFERENCE_STATION) - rotor.twist(0.0)
+    twist_root = options.twist_root
     flat.update(
         b0=b0, b1c=b1c, b1s=b1s, mu=mu, kp=kp, collective=points.collective,
         t1c=points.theta_1c - kp * b1c, t1s=points.theta_1s - kp * b1s,  # blade cyclic θ = θ_con − K_Pβ
