@@ -26,6 +26,7 @@ operating variable broadcasts: a sweep is one call with arrays.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
@@ -354,6 +355,11 @@ def _points(advance_ratio, collective, theta_1c, theta_1s, lock_number, flap_fre
              "pitch_flap_coupling", "inflow_ratio", "shaft_angle")
     given = (advance_ratio, collective, theta_1c, theta_1s, lock_number, flap_frequency, pitch_flap_coupling,
              np.nan if inflow_ratio is None else inflow_ratio, 0.0 if shaft_angle is None else shaft_angle)
+    if all(isinstance(v, float | int) for v in given):  # one operating point given as numbers: checked as numbers
+        mu, gamma, nu, alpha = (float(given[k]) for k in (0, 4, 5, 8))
+        if (all(math.isfinite(v) for k, v in enumerate(given) if k != 7 or inflow_ratio is not None)
+                and 0.0 <= mu <= MAX_ADVANCE_RATIO and gamma > 0.0 and nu >= 1.0 and abs(alpha) < 0.5 * np.pi):
+            return _Points(*np.array(given, dtype=float).reshape(len(names), 1)), ()
     try:
         values = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in given))
     except ValueError:
@@ -1097,7 +1103,8 @@ def _joined(blocks: list[dict], key: str) -> np.ndarray:
 
 def _shaped(value: np.ndarray, shape: tuple[int, ...]):
     """A flat per-point array in the operating points' shape; a float for a single point."""
-    value = np.asarray(value)
+    if type(value) is not np.ndarray:
+        value = np.asarray(value)
     if not shape and value.ndim == 1:
         return value[0]  # a numpy scalar (np.float64 is a float)
     return value.reshape(shape + value.shape[1:])

@@ -114,8 +114,10 @@ def hub_plane(angle, inflow_ratio, ch, cy, theta_1c, theta_1s, beta_1c, beta_1s)
     beta_1c, beta_1s : array_like
         Flapping relative to the hub plane [rad].
     """
-    values = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in
-                                   (angle, inflow_ratio, ch, cy, theta_1c, theta_1s, beta_1c, beta_1s)))
+    given = (angle, inflow_ratio, ch, cy, theta_1c, theta_1s, beta_1c, beta_1s)
+    if all(type(v) is np.float64 for v in given):  # one state as numpy floats: already what the result holds
+        return PlaneQuantities("hub", *given)
+    values = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in given))
     values = [v[()] if v.ndim == 0 else v for v in values]
     return PlaneQuantities("hub", *values)
 
@@ -223,6 +225,10 @@ def reference_planes(hub: PlaneQuantities, advance_ratio, thrust_coefficient,
                      pitch_flap_coupling: float = 0.0) -> ReferencePlanes:
     """The state in all four reference planes (notes §2.15; ``docs/physics/forward-rotor.md``).
 
+    The tilts of :data:`PLANES` are stacked and :func:`tilt`'s formulas applied once to all planes (the same
+    operations on the same numbers, so the same values as :func:`from_hub` plane by plane, which is used when the
+    inputs' shapes differ).
+
     Parameters
     ----------
     hub : PlaneQuantities
@@ -234,5 +240,27 @@ def reference_planes(hub: PlaneQuantities, advance_ratio, thrust_coefficient,
     pitch_flap_coupling : float
         K_P = tan δ₃ [-].
     """
-    planes = {name: from_hub(hub, name, advance_ratio, thrust_coefficient, pitch_flap_coupling) for name in PLANES}
-    return ReferencePlanes(**planes)
+    if hub.plane != "hub":
+        raise RotorEngineError("plane tilts are measured from hub-plane quantities", parameter="plane")
+    tilts = [PLANES[name](hub, pitch_flap_coupling) for name in PLANES]
+    deltas = [delta for pair in tilts for delta in pair]
+    q = hub
+    values = (q.angle, q.inflow_ratio, q.ch, q.cy, q.theta_1c, q.theta_1s, q.beta_1c, q.beta_1s)
+    shape = getattr(q.angle, "shape", None)
+    if shape is None or any(getattr(v, "shape", None) != shape
+                            for v in (*values, *deltas, advance_ratio, thrust_coefficient)):
+        planes = {name: from_hub(hub, name, advance_ratio, thrust_coefficient, pitch_flap_coupling) for name in PLANES}
+        return ReferencePlanes(**planes)
+    delta = np.array(deltas, dtype=float).reshape((len(PLANES), 2) + shape)
+    delta_c, delta_s = delta[:, 0], delta[:, 1]
+    angle = q.angle + delta_c  # Eq. (2.15): α′ = α + δ_c, as in tilt()
+    inflow_ratio = q.inflow_ratio + advance_ratio * delta_c  # λ′ = λ + μδ_c
+    ch = q.ch + delta_c * thrust_coefficient  # C_H′ = C_H + δ_cC_T
+    cy = q.cy + delta_s * thrust_coefficient  # C_Y′ = C_Y + δ_sC_T
+    theta_1c = q.theta_1c - delta_s  # θ₁c′ = θ₁c − δ_s
+    theta_1s = q.theta_1s + delta_c  # θ₁s′ = θ₁s + δ_c
+    beta_1c = q.beta_1c - delta_c  # β₁c′ = β₁c − δ_c
+    beta_1s = q.beta_1s - delta_s  # β₁s′ = β₁s − δ_s
+    return ReferencePlanes(**{name: PlaneQuantities(name, angle[k], inflow_ratio[k], ch[k], cy[k], theta_1c[k],
+                                                    theta_1s[k], beta_1c[k], beta_1s[k])
+                              for k, name in enumerate(PLANES)})
