@@ -312,6 +312,7 @@ class _Options:
     twist_tip: float  # twist(1) − twist(0.75) [rad]
     twist_root: float  # twist(0.75) − twist(0) [rad]
     chord_scale: float  # b/(πRσ): σ(x)/σ = chord_scale·c(x)
+    constant_drag: float | None  # C_d of a linear airfoil with δ₁ = δ₂ = 0 (its polynomial is then δ₀ exactly)
 
 
 @dataclass(frozen=True)
@@ -434,6 +435,11 @@ def _checked_options(rotor, *, momentum, angle_given, induced_power_factor, infl
         raise OutsideValidityError("the airfoil's lift-curve slope must be positive (it scales the Lock number)",
                                    parameter="airfoil")
     linear_lift = bool(getattr(airfoil, "is_plain_linear", False))
+    constant_drag = None
+    if type(airfoil).drag_coefficient is _airfoils.LinearAirfoil.drag_coefficient:
+        d0, d1, d2 = airfoil.drag_coefficients
+        if d1 == 0.0 and d2 == 0.0 and np.isfinite(d0):
+            constant_drag = float(d0)
     return _Options(
         rotor=rotor, basis=basis, radial_points=radial_points, reversed_flow=bool(reversed_flow), drag=drag_model,
         tip_loss=tip_model, inflow_model=inflow_model, inflow_plane=inflow_plane, momentum=momentum,
@@ -445,7 +451,7 @@ def _checked_options(rotor, *, momentum, angle_given, induced_power_factor, infl
         twist_reference=rotor.twist(REFERENCE_STATION),
         twist_tip=rotor.twist(1.0) - rotor.twist(REFERENCE_STATION),
         twist_root=rotor.twist(REFERENCE_STATION) - rotor.twist(0.0),
-        chord_scale=rotor.blade_count / (np.pi * rotor.radius * rotor.solidity),
+        chord_scale=rotor.blade_count / (np.pi * rotor.radius * rotor.solidity), constant_drag=constant_drag,
     )
 
 
@@ -595,10 +601,15 @@ class _Inflow:
     ky: np.ndarray
     wake_skew: np.ndarray
     warnings: tuple[str, ...]
+    uniform: bool = False  # k_x = k_y = 0: the gradient terms vanish and are left out
 
     def gradient(self, sin_psi, cos_psi) -> np.ndarray:
         """λ_i(k_x cos ψ + k_y sin ψ), shape (P, ...) for azimuth arrays broadcast against (P, ...)."""
         return self.induced[:, None] * (self.kx[:, None] * cos_psi + self.ky[:, None] * sin_psi)
+
+    def rate(self, beta_dot, sin_psi, cos_psi) -> np.ndarray:
+        """dU_P/dx = λ_i(k_x cos ψ + k_y sin ψ) + β′ at the azimuths of ``beta_dot`` (P, ...)."""
+        return beta_dot if self.uniform else self.gradient(sin_psi, cos_psi) + beta_dot
 
 
 @dataclass(frozen=True)
@@ -649,7 +660,7 @@ def _inflow(options: _Options, points: _Points, mean: np.ndarray, flap: np.ndarr
     tip_path_mean = mean + mu * flap[:, 1]  # λ_TPP = λ_HP + μβ₁c (§2.15)
     if options.inflow_model == "uniform":
         zero = np.zeros(mu.shape)
-        return _Inflow(mean, climb, induced, zero, zero, wake_skew_angle(mu, tip_path_mean), ())
+        return _Inflow(mean, climb, induced, zero, zero, wake_skew_angle(mu, tip_path_mean), (), uniform=True)
     gradients = linear_inflow_gradients(options.inflow_model, mu, tip_path_mean)
     kx, ky = (np.broadcast_to(np.asarray(v, dtype=float), mu.shape) for v in (gradients.kx, gradients.ky))
     return _Inflow(mean, climb, induced, kx, ky, np.broadcast_to(gradients.wake_skew, mu.shape), gradients.warnings)
@@ -673,12 +684,19 @@ def _inflow_field(inflow: _Inflow, grid: _Grid, basis: FourierBasis) -> np.ndarr
     return inflow.mean[:, None, None] + inflow.gradient(basis.sin, basis.cos)[..., None] * grid.x
 
 
-def _cells(options: _Options, points: _Points, grid: _Grid, flap: np.ndarray, inflow: _Inflow) -> _Cells:
-    """Section angle of attack and normal force on the grid (notes §2.12; ``docs/physics/forward-bet.md``)."""
+def _flap_motion(basis: FourierBasis, flap: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """β and β′ on the basis' azimuths, shape (P, N) each, for the flap coefficients (P, 2H + 1)."""
+    return flap @ basis.values.T, flap @ basis.first.T
+
+
+def _cells(options: _Options, points: _Points, grid: _Grid, flap: np.ndarray, inflow: _Inflow,
+           motion: tuple[np.ndarray, np.ndarray] | None = None) -> _Cells:
+    """Section angle of attack and normal force on the grid (notes §2.12; ``docs/physics/forward-bet.md``);
+    ``motion`` is (β, β′) from :func:`_flap_motion` when the caller has it."""
     basis = options.basis
-    beta, beta_dot = flap @ basis.values.T, flap @ basis.first.T
+    beta, beta_dot = motion or _flap_motion(basis, flap)
     offset = inflow.mean[:, None] + points.mu[:, None] * basis.cos * beta  # U_P = offset + x·rate
-    rate = inflow.gradient(basis.sin, basis.cos) + beta_dot
+    rate = inflow.rate(beta_dot, basis.sin, basis.cos)
     up = grid.x * rate[..., None]
     up += offset[..., None]  # U_P = λ + xβ′ + μβ cos ψ
     theta = grid.theta if not points.kp.any() else grid.theta - (points.kp[:, None] * beta)[..., None]  # θ − K_Pβ
@@ -696,23 +714,27 @@ def _cells(options: _Options, points: _Points, grid: _Grid, flap: np.ndarray, in
     return _Cells(beta, up, alpha, fz, 0.5 * cl_slope * factor * grid.w)
 
 
-def _section_moments(options: _Options, points: _Points, grid: _Grid, flap: np.ndarray, inflow: _Inflow):
+def _section_moments(options: _Options, points: _Points, grid: _Grid, flap: np.ndarray, inflow: _Inflow,
+                     motion: tuple[np.ndarray, np.ndarray]):
     """Per azimuth: Σ(c/c̄)F_z, Σ(c/c̄)xF_z and the slope moments Σ(c/c̄)g x^k (k = 0, 1, 2); the cells too when
-    they had to be evaluated (general airfoil or Prandtl factor)."""
+    they had to be evaluated (general airfoil or Prandtl factor). ``motion`` is (β, β′) of :func:`_flap_motion`."""
     linear = grid.linear
     if linear is None:
-        cells = _cells(options, points, grid, flap, inflow)
+        cells = _cells(options, points, grid, flap, inflow, motion)
         fz, g = grid.solidity_weight * cells.fz, grid.solidity_weight * cells.slope
         return (_radial(fz), _radial(fz, grid.x), _radial(g), _radial(g, grid.x), _radial(g, grid.x, grid.x)), cells
     basis, mu = options.basis, points.mu[:, None]
-    beta, beta_dot = flap @ basis.values.T, flap @ basis.first.T
+    beta, beta_dot = motion
     offset = inflow.mean[:, None] + mu * basis.cos * beta  # U_P = offset + x·rate
-    rate = inflow.gradient(basis.sin, basis.cos) + beta_dot
-    coupling = points.kp[:, None] * beta  # θ = θ_con − K_Pβ
+    rate = inflow.rate(beta_dot, basis.sin, basis.cos)
     s0, s1, s2 = linear.s0, linear.s1, linear.s2
-    ut0, ut1 = s1 + mu * basis.sin * s0, s2 + mu * basis.sin * s1  # Σ(c/c̄)G U_T x^k, U_T = x + μ sin ψ
-    thrust = linear.pitch0 - coupling * ut0 - offset * s0 - rate * s1  # Σ(c/c̄)G(U_Tθ − U_P)
-    moment = linear.pitch1 - coupling * ut1 - offset * s1 - rate * s2
+    thrust, moment = linear.pitch0, linear.pitch1  # Σ(c/c̄)G(U_Tθ − U_P) x^k, k = 0, 1
+    if points.kp.any():  # θ = θ_con − K_Pβ
+        coupling = points.kp[:, None] * beta
+        ut0, ut1 = s1 + mu * basis.sin * s0, s2 + mu * basis.sin * s1  # Σ(c/c̄)G U_T x^k, U_T = x + μ sin ψ
+        thrust, moment = thrust - coupling * ut0, moment - coupling * ut1
+    thrust = thrust - offset * s0 - rate * s1
+    moment = moment - offset * s1 - rate * s2
     return (thrust, moment, s0, s1, s2), None
 
 
@@ -751,9 +773,10 @@ def _evaluate(options: _Options, points: _Points, grid: _Grid, tilt: _Tilt, z: n
     mu = points.mu
     delta_c = tilt(flap)
     inflow = _inflow(options, points, mean, flap, delta_c)
-    (thrust, moment, *slopes), cells = _section_moments(options, points, grid, flap, inflow)
+    motion = _flap_motion(basis, flap)
+    (thrust, moment, *slopes), cells = _section_moments(options, points, grid, flap, inflow, motion)
     lock = (points.lock_number / options.lift_slope)[:, None]  # γ/a
-    beta = flap @ basis.values.T
+    beta = motion[0]
     residual = np.empty((points.size, n + 1))
     residual[:, :n] = (flap @ basis.second.T + points.flap_frequency[:, None] ** 2 * beta
                        - lock * moment) @ basis.projection.T  # M = (γ/a)Σ x(c/c̄)F_z
@@ -788,10 +811,14 @@ def _jacobian(options: _Options, points: _Points, tilt: _Tilt, evaluation: _Eval
     s0, s1, s2 = evaluation.slopes
     inflow = evaluation.inflow
     lock = (points.lock_number / options.lift_slope)[:, None]
-    gradient = (inflow.kx[:, None] * basis.cos + inflow.ky[:, None] * basis.sin) * (inflow.induced != 0.0)[:, None]
+    if inflow.uniform:
+        s1_mean, s0_mean = s1, s0  # Σ(c/c̄)g(1 + x(k_x cos ψ + k_y sin ψ))x^k with k_x = k_y = 0
+    else:
+        gradient = (inflow.kx[:, None] * basis.cos + inflow.ky[:, None] * basis.sin) * (inflow.induced != 0.0)[:, None]
+        s1_mean, s0_mean = s1 + gradient * s2, s0 + gradient * s1
     jacobian = np.zeros((points.size, n + 1, n + 1))
     jacobian[:, :n, :n] = flap_block
-    jacobian[:, :n, n] = (lock * (s1 + gradient * s2)) @ basis.projection.T  # −∂M/∂λ_HP, projected
+    jacobian[:, :n, n] = (lock * s1_mean) @ basis.projection.T  # −∂M/∂λ_HP, projected
     row = jacobian[:, n, :]  # inflow row
     if evaluation.momentum is None:  # λ_HP − (λ′ − μδ_c)
         row[:, n] = 1.0
@@ -800,7 +827,7 @@ def _jacobian(options: _Options, points: _Points, tilt: _Tilt, evaluation: _Eval
         slope, thrust_gain = evaluation.momentum
         dct_dbeta = -(kp[:, None] * (s1 + mu_ * basis.sin * s0) + mu_ * basis.cos * s0)  # ∂C_T/∂β per azimuth
         dct_db = (sigma / basis.points) * (dct_dbeta @ basis.values - s1 @ basis.first)
-        dct_dmean = -sigma * (s0 + gradient * s1).mean(-1)
+        dct_dmean = -sigma * s0_mean.mean(-1)
         kappa = options.induced_power_factor
         row[:, n] = slope - thrust_gain * dct_dmean
         row[:, :n] = -thrust_gain[:, None] * dct_db
@@ -918,8 +945,11 @@ def _solve(options: _Options, points: _Points) -> _Solution:
 def _loads(options: _Options, points: _Points, grid: _Grid, cells: _Cells, evaluation: _Evaluation) -> dict:
     """Rotor coefficients and the energy terms from the converged section state (notes §2.12)."""
     rotor, basis, inflow = options.rotor, options.basis, evaluation.inflow
-    x = grid.x if _airfoils.is_spanwise(rotor.airfoil) else None
-    cd = np.asarray(_airfoils.section_drag_coefficient(rotor.airfoil, cells.alpha, grid.mach, x), dtype=float)
+    if options.constant_drag is not None:
+        cd = options.constant_drag  # δ₀ + δ₁α + δ₂α² with δ₁ = δ₂ = 0, Eq. (2.1.6)
+    else:
+        x = grid.x if _airfoils.is_spanwise(rotor.airfoil) else None
+        cd = np.asarray(_airfoils.section_drag_coefficient(rotor.airfoil, cells.alpha, grid.mach, x), dtype=float)
     ur = points.mu[:, None] * basis.cos  # U_R = μ cos ψ
     drag_x, drag_r = options.drag.forces(0.5 * cd, grid.ut, ur[..., None], grid.w)
     if grid.lift is None:
@@ -936,7 +966,9 @@ def _loads(options: _Options, points: _Points, grid: _Grid, cells: _Cells, evalu
         radial_drag = _radial(grid.solidity_weight, drag_r)
         radial_force = radial_force + radial_drag
         dissipation = dissipation + ur * radial_drag
-    inflow_force = inflow.mean[:, None] * thrust + inflow.gradient(basis.sin, basis.cos) * evaluation.moment  # ΣλF_z
+    inflow_force = inflow.mean[:, None] * thrust  # ΣλF_z
+    if not inflow.uniform:
+        inflow_force = inflow_force + inflow.gradient(basis.sin, basis.cos) * evaluation.moment
     scale = rotor.solidity / basis.points  # σ⟨·⟩
     return {
         "ct": scale * thrust.sum(-1),  # C_T = σ⟨∫F_z⟩
@@ -968,7 +1000,7 @@ def _angle_at(options: _Options, points: _Points, flap: np.ndarray, inflow: _Inf
     pitch_psi = points.theta_1c[:, None] * c + points.theta_1s[:, None] * s - points.kp[:, None] * beta
     pitch_x = points.collective[:, None] + rotor.twist(x) - options.twist_reference
     offset = inflow.mean[:, None] + mu * c * beta  # U_P = offset + x·rate
-    rate = inflow.gradient(s, c) + beta_dot
+    rate = inflow.rate(beta_dot, s, c)
     ut = x[:, None, :] + (mu * s)[..., None]
     valid = ut > STALL_SEARCH_MIN_UT
     ratio = (offset[..., None] + x[:, None, :] * rate[..., None]) / np.where(valid, ut, 1.0)
@@ -1049,7 +1081,10 @@ def _retreating_tip(options: _Options, points: _Points, flap: np.ndarray, inflow
     beta, beta_dot = flap @ values, flap @ slopes
     pitch = (points.collective + options.twist_tip + points.theta_1c * c
              + points.theta_1s * s - points.kp * beta)
-    up = inflow.mean + mu * c * beta + inflow.gradient(s, c)[:, 0] + beta_dot  # U_P at x = 1
+    up = inflow.mean + mu * c * beta  # U_P at x = 1
+    if not inflow.uniform:
+        up = up + inflow.gradient(s, c)[:, 0]
+    up = up + beta_dot
     ut = 1.0 + mu * s
     valid = ut > STALL_SEARCH_MIN_UT
     alpha = np.where(valid, pitch - up / np.where(valid, ut, 1.0), -np.inf)

@@ -42,6 +42,8 @@ class FourierBasis:
         Harmonic order k of each basis function (0, 1, 1, 2, 2, ...).
     sin, cos : ndarray, shape (N,)
         sin ψ_j and cos ψ_j [-].
+    norms : ndarray, shape (2H + 1,)
+        ⟨φ_k²⟩: 1 for the constant, ½ for the others [-].
     """
 
     harmonics: int
@@ -53,6 +55,7 @@ class FourierBasis:
     orders: np.ndarray
     sin: np.ndarray
     cos: np.ndarray
+    norms: np.ndarray
 
     @property
     def size(self) -> int:
@@ -106,8 +109,9 @@ def fourier_basis(harmonics: int, azimuth_points: int) -> FourierBasis:
     second = -(orders**2) * values  # φ″ = −k²φ
     projection = np.ascontiguousarray(values.T) / azimuth_points  # trapezoid weight 1/N
     sin, cos = np.sin(psi), np.cos(psi)
-    _read_only(psi, values, first, second, projection, orders, sin, cos)
-    return FourierBasis(int(harmonics), psi, values, first, second, projection, orders, sin, cos)
+    norms = np.where(orders == 0, 1.0, 0.5)  # ⟨φ_k²⟩
+    _read_only(psi, values, first, second, projection, orders, sin, cos, norms)
+    return FourierBasis(int(harmonics), psi, values, first, second, projection, orders, sin, cos, norms)
 
 
 def synthesize(basis: FourierBasis, coefficients: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -176,7 +180,6 @@ def galerkin_operator(basis: FourierBasis, damping: np.ndarray, stiffness: np.nd
     trial = np.asarray(damping, dtype=float)[..., :, None] * basis.first  # C φ′ + K φ at each azimuth
     trial += np.asarray(stiffness, dtype=float)[..., :, None] * basis.values
     matrix = basis.projection @ trial  # stacked small products (no large, threaded BLAS call)
-    k = np.arange(basis.size)
-    norms = np.where(basis.orders == 0, 1.0, 0.5)  # ⟨φ_k²⟩
-    matrix[..., k, k] += (np.asarray(constant_stiffness, dtype=float)[..., None] - basis.orders**2) * norms  # φ″ = −k²φ
+    diagonal = matrix.reshape(matrix.shape[:-2] + (-1,))[..., ::basis.size + 1]  # a view: the product is contiguous
+    diagonal += (np.asarray(constant_stiffness, dtype=float)[..., None] - basis.orders**2) * basis.norms  # φ″ = −k²φ
     return matrix
