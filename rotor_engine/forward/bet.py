@@ -547,12 +547,21 @@ def _stations(options: _Options, points: _Points, upper: np.ndarray) -> tuple[np
     edges = _segment_edges(options.rotor.root_cutout, points.mu, options.basis.sin, upper, betz)
     nodes, weights, segment = _unit_stations(options.radial_points, edges.shape[-1] - 1,
                                              options.tip_loss.factor is not None)
-    lower = edges[..., segment]
-    length = edges[..., segment + 1]
-    length -= lower  # each station's segment length L
-    x = length * nodes
+    segments = edges.shape[-1] - 1
+    if options.radial_points % segments:  # unequal segments: each station's own segment ends
+        lower = edges[..., segment]
+        length = edges[..., segment + 1]
+        length -= lower  # each station's segment length L
+        x = length * nodes
+        x += lower  # x = lo + Lt
+        return x, length * weights
+    lower = edges[..., :-1, None]  # equal segments: broadcast over (segment, node), no gather
+    length = edges[..., 1:, None] - lower
+    shape = (segments, options.radial_points // segments)
+    x = length * nodes.reshape(shape)
     x += lower  # x = lo + Lt
-    return x, length * weights
+    grid_shape = edges.shape[:-1] + (options.radial_points,)
+    return x.reshape(grid_shape), (length * weights.reshape(shape)).reshape(grid_shape)
 
 
 def _grid(options: _Options, points: _Points, upper: np.ndarray) -> _Grid:
@@ -629,8 +638,11 @@ class _Tilt:
 
     offset: np.ndarray  # (P,)
     rate: np.ndarray  # (P, 2)
+    fixed: bool = False  # rate = 0 (the hub plane itself): δ_c = offset
 
     def __call__(self, flap: np.ndarray) -> np.ndarray:
+        if self.fixed:
+            return self.offset
         return self.offset + self.rate[:, 0] * flap[:, 1] + self.rate[:, 1] * flap[:, 2]
 
 
@@ -639,7 +651,7 @@ def _tilt(options: _Options, points: _Points) -> _Tilt:
     zero = np.zeros_like(points.mu)
     kp = points.kp
     if options.inflow_plane == "hub":
-        return _Tilt(zero, np.zeros((points.size, 2)))
+        return _Tilt(zero, np.zeros((points.size, 2)), fixed=True)
 
     def delta(b1c, b1s):
         hub = hub_plane(zero, zero, zero, zero, points.theta_1c - kp * b1c, points.theta_1s - kp * b1s, b1c, b1s)
@@ -855,18 +867,23 @@ def _initial_state(options: _Options, points: _Points) -> tuple[np.ndarray, np.n
     rotor = options.rotor
     n = options.basis.size
     z = np.zeros((points.size, n + 1))
+    betz = options.tip_loss.effective_radius
+    if not options.momentum and betz is None:  # nothing needs the thrust estimate
+        z[:, n] = points.inflow
+        return z, np.ones(points.size)
     ct = np.maximum(rotor.solidity * options.lift_slope * points.collective / 6.0 * (1.0 + 1.5 * points.mu**2), 1e-4)
     if options.momentum:  # λ_i = κC_T/(2√(μ² + C_T/2)), Glauert's with the hover inflow in the root
         z[:, n] = points.mu * np.tan(points.angle) + options.induced_power_factor * ct / (
             2.0 * np.sqrt(points.mu**2 + 0.5 * ct))
     else:
         z[:, n] = points.inflow
-    betz = options.tip_loss.effective_radius
     upper = np.ones(points.size) if betz is None else betz(ct, rotor.blade_count)
     return z, upper
 
 
 def _check_upper(options: _Options, upper: np.ndarray) -> None:
+    if options.tip_loss.effective_radius is None:  # B = 1 > x₀
+        return
     if np.any(upper <= options.rotor.root_cutout):
         raise OutsideValidityError("Betz's effective radius falls inside the root cut-out", parameter="tip_loss",
                                    indices=offending_indices(upper <= options.rotor.root_cutout))
