@@ -1291,7 +1291,10 @@ def forward_rotor(
 
 def _result(options: _Options, points: _Points, shape: tuple[int, ...], blocks: list[dict]) -> ForwardRotorResult:
     rotor, mu, kp = options.rotor, points.mu, points.kp
-    flat = {key: _joined(blocks, key) for key in blocks[0] if not key.startswith(("_", "map_"))}
+    if len(blocks) == 1:
+        flat = {key: value for key, value in blocks[0].items() if not key.startswith(("_", "map_"))}
+    else:
+        flat = {key: _joined(blocks, key) for key in blocks[0] if not key.startswith(("_", "map_"))}
     flap = flat["flap"]
     b0, b1c, b1s = flap[:, 0], flap[:, 1], flap[:, 2]
     moment_scale = -rotor.solidity * options.lift_slope / (2.0 * points.lock_number) * (points.flap_frequency**2 - 1.0)
