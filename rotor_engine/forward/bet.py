@@ -334,6 +334,8 @@ class _Points:
         return self.mu.size
 
     def block(self, start: int, stop: int) -> _Points:
+        if start == 0 and stop >= self.size:  # the whole set (frozen: it can be shared)
+            return self
         return _Points(*(getattr(self, name)[start:stop] for name in self.__dataclass_fields__))
 
 
@@ -479,6 +481,7 @@ class _LinearMoments:
     s2: np.ndarray  # Σ(c/c̄)Gx²
     pitch0: np.ndarray  # Σ(c/c̄)G U_Tθ_con
     pitch1: np.ndarray  # Σ(c/c̄)G U_Tθ_con x
+    pitch: np.ndarray  # (P, N, X) U_Tθ_con
 
 
 @dataclass(frozen=True)
@@ -592,7 +595,7 @@ def _grid(options: _Options, points: _Points, upper: np.ndarray) -> _Grid:
         weighted = solidity_weight * gain
         pitch = ut * theta
         linear = _LinearMoments(gain, _radial(weighted), _radial(weighted, x), _radial(weighted, x, x),
-                                _radial(weighted, pitch), _radial(weighted, pitch, x))
+                                _radial(weighted, pitch), _radial(weighted, pitch, x), pitch)
     return _Grid(x, weight, solidity_weight, ut, w, theta, lift, mach, upper, linear)
 
 
@@ -711,9 +714,13 @@ def _cells(options: _Options, points: _Points, grid: _Grid, flap: np.ndarray, in
     rate = inflow.rate(beta_dot, basis.sin, basis.cos)
     up = grid.x * rate[..., None]
     up += offset[..., None]  # U_P = λ + xβ′ + μβ cos ψ
-    theta = grid.theta if not points.kp.any() else grid.theta - (points.kp[:, None] * beta)[..., None]  # θ − K_Pβ
-    normal = grid.ut * theta
-    normal -= up  # U_Tθ − U_P
+    if points.kp.any():
+        pitch = grid.ut * (grid.theta - (points.kp[:, None] * beta)[..., None])  # U_Tθ, θ = θ_con − K_Pβ
+    elif grid.linear is not None:
+        pitch = grid.linear.pitch  # U_Tθ_con, kept with the grid
+    else:
+        pitch = grid.ut * grid.theta
+    normal = pitch - up  # U_Tθ − U_P
     alpha = normal / grid.w  # α = (U_Tθ − U_P)/w
     if grid.linear is not None:
         return _Cells(beta, up, alpha, grid.linear.gain * normal, grid.linear.gain)  # F_z = (a/2)w(U_Tθ − U_P)
