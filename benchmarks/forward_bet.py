@@ -11,7 +11,9 @@ C_Y, C_Q and β, what a careful engineer would write in a notebook), and their r
 time for one converged point with periodic flapping (goal < 1 ms), beside the minimal version's for the same point
 (what a single point costs on this machine at all); (c) the sweep's time per point (goal < 150 µs); with and
 without the stall search. Each figure is the best of --rounds runs; the baseline and the engine alternate, so a
-shared machine's drift affects both alike. The two agree to rounding (checked).
+shared machine's drift affects both alike. The two agree to rounding (checked). The engine's single point and sweep
+are also given in CPU time (time.process_time, best of --rounds), which another process on a shared machine
+disturbs less than the wall clock.
 """
 
 from __future__ import annotations
@@ -70,12 +72,12 @@ def minimal_forward_bet(mu, collective, theta_1c, theta_1s, lam, sigma=SOLIDITY,
     return ct, ch, cy, cq, b
 
 
-def best_time(function, rounds: int) -> float:
+def best_time(function, rounds: int, clock=time.perf_counter) -> float:
     times = []
     for _ in range(rounds):
-        began = time.perf_counter()
+        began = clock()
         function()
-        times.append(time.perf_counter() - began)
+        times.append(clock() - began)
     return min(times)
 
 
@@ -110,6 +112,9 @@ def rows(points: int = 1000, rounds: int = 7) -> list[tuple[str, str]]:
         single_baseline.append(best_time(lambda: minimal_forward_bet(one, lam=lam, **controls), 20))
         single.append(best_time(lambda: engine(0.3), 20))
     single, single_baseline = min(single), min(single_baseline)
+    single_cpu = min(best_time(lambda: [engine(0.3) for _ in range(20)], rounds, time.process_time) / 20
+                     for _ in range(3))
+    sweep_cpu = best_time(lambda: engine(mu), rounds, time.process_time)
     single_diagnostics = best_time(lambda: engine(0.3, diagnostics=True), 20 * rounds)
     sweep_diagnostics = best_time(lambda: engine(mu, diagnostics=True), rounds)
     per_point = 1e6 / points
@@ -123,6 +128,8 @@ def rows(points: int = 1000, rounds: int = 7) -> list[tuple[str, str]]:
         (f"{label}, single converged point (goal < 1 ms)", f"{single * 1e6:.0f} us"),
         (f"{label}, single point: minimal numpy, same model", f"{single_baseline * 1e6:.0f} us"),
         (f"{label}, single point with the stall search", f"{single_diagnostics * 1e6:.0f} us"),
+        (f"{label}, single converged point, CPU time", f"{single_cpu * 1e6:.0f} us"),
+        (f"{label}, {points}-point sweep per point, CPU time", f"{sweep_cpu * per_point:.1f} us"),
     ]
 
 
