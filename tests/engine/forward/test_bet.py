@@ -601,3 +601,18 @@ def test_fourier_basis_galerkin_operator_equals_projection_of_the_operator():
     assert value == pytest.approx(f, abs=1e-13) and slope == pytest.approx(df, abs=1e-12)
     with pytest.raises(OutsideValidityError, match="4H"):
         fourier_basis(5, 23)
+
+
+def test_settings_kept_with_the_rotor_are_checked_by_type():
+    # the checked settings are kept per rotor, keyed on the settings' values and types: 12.0 == 12, but a float
+    # harmonic count is refused even after the integer one was accepted; a point given as numbers and the same
+    # point as one-element arrays give the same answer
+    rotor = make_rotor(deg(-8))
+    kwargs = dict(lock_number=8.0, inflow_ratio=0.03, diagnostics=False)
+    first = forward_rotor(rotor, 0.3, deg(8), deg(1), deg(-4), harmonics=12, **kwargs)
+    with pytest.raises(OutsideValidityError, match="harmonics must be an integer"):
+        forward_rotor(rotor, 0.3, deg(8), deg(1), deg(-4), harmonics=12.0, **kwargs)
+    again = forward_rotor(rotor, np.array([0.3]), deg(8), deg(1), deg(-4), harmonics=12, **kwargs)
+    assert again.ct[0] == first.ct and np.array_equal(again.flap_harmonics[0], first.flap_harmonics)
+    with pytest.raises(OutsideValidityError, match="mu_out_of_range"):
+        forward_rotor(rotor, 1.2, deg(8), deg(1), deg(-4), **kwargs)

@@ -113,3 +113,19 @@ def test_tilts_are_measured_from_the_hub_plane():
     tpp = from_hub(page_hub(), "tip_path", MU, CT)
     with pytest.raises(RotorEngineError, match="hub-plane quantities"):
         plane_tilt(tpp, "no_feathering")
+
+
+@given(alpha=angle, lam=small, ch=small, cy=small, t1c=angle, t1s=angle, b1c=angle, b1s=angle,
+       mu=st.floats(0.0, 0.5), ct=st.floats(0.001, 0.02), kp=st.floats(-1.0, 1.0))
+def test_all_planes_at_once_equal_each_plane_converted(alpha, lam, ch, cy, t1c, t1s, b1c, b1s, mu, ct, kp):
+    # reference_planes stacks the four tilts; from_hub converts one plane: the same operations, so equal values
+    # and types, for numpy floats (one state) and for arrays (a sweep)
+    for wrap in (np.float64, lambda v: np.full(3, v)):
+        hub = hub_plane(*(wrap(v) for v in (alpha, lam, ch, cy, t1c, t1s, b1c, b1s)))
+        planes = reference_planes(hub, wrap(mu), wrap(ct), wrap(kp))
+        for name in PLANES:
+            one = from_hub(hub, name, wrap(mu), wrap(ct), wrap(kp))
+            for field in ("angle", "inflow_ratio", "ch", "cy", "theta_1c", "theta_1s", "beta_1c", "beta_1s"):
+                stacked = getattr(getattr(planes, name), field)
+                assert np.array_equal(stacked, getattr(one, field))
+                assert type(stacked) is type(getattr(one, field))
