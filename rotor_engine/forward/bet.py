@@ -1297,32 +1297,36 @@ def forward_rotor(
 
 
 def _result(options: _Options, points: _Points, shape: tuple[int, ...], blocks: list[dict]) -> ForwardRotorResult:
-    rotor, mu, kp = options.rotor, points.mu, points.kp
+    """The result in the operating points' shape; the derived quantities are computed on the shaped values (numpy
+    floats for one point, where their arithmetic is cheapest)."""
+    rotor = options.rotor
     if len(blocks) == 1:
         flat = {key: value for key, value in blocks[0].items() if not key.startswith(("_", "map_"))}
     else:
         flat = {key: _joined(blocks, key) for key in blocks[0] if not key.startswith(("_", "map_"))}
     flap = flat["flap"]
-    b0, b1c, b1s = flap[:, 0], flap[:, 1], flap[:, 2]
-    moment_scale = -rotor.solidity * options.lift_slope / (2.0 * points.lock_number) * (points.flap_frequency**2 - 1.0)
-    twist_root = options.twist_root
-    flat.update(
-        b0=b0, b1c=b1c, b1s=b1s, mu=mu, kp=kp, collective=points.collective,
-        t1c=points.theta_1c - kp * b1c, t1s=points.theta_1s - kp * b1s,  # blade cyclic θ = θ_con − K_Pβ
-        shaft=flat["shaft"] if options.angle_given else np.zeros_like(mu),  # α_HP = α′ − δ_c
-        cmx=moment_scale * b1s, cmy=moment_scale * b1c,  # C_M = −(σa/2γ)(ν_β² − 1)β₁
-        ct_over_sigma=flat["ct"] / rotor.solidity, collective_root=points.collective - twist_root,
-        blade_collective=points.collective - kp * b0, area=reversed_flow_area(mu, rotor.root_cutout))
-    if options.tip_mach is not None:
-        flat["mach"] = (1.0 + mu) * options.tip_mach  # advancing tip (1 + μ)ΩR/c
+    flat.update(b0=flap[:, 0], b1c=flap[:, 1], b1s=flap[:, 2], mu=points.mu, kp=points.kp,
+                collective=points.collective, theta_1c=points.theta_1c, theta_1s=points.theta_1s,
+                lock_number=points.lock_number, flap_frequency=points.flap_frequency)
+    if not options.angle_given:
+        flat["shaft"] = np.zeros_like(points.mu)  # α_HP = α′ − δ_c; 0 when no angle was given
     o = {key: _shaped(value, shape) for key, value in flat.items()}
-    planes = reference_planes(hub_plane(o["shaft"], o["mean"], o["ch"], o["cy"], o["t1c"], o["t1s"], o["b1c"],
-                                        o["b1s"]), o["mu"], o["ct"], o["kp"])
-    flags = rotor_flags(np.zeros_like(mu) if options.reversed_flow else mu,  # reversed flow is modelled when on
-                        flat["ct_over_sigma"], (np.stack([points.collective, b0, b1c, b1s, points.theta_1c,
-                                                          points.theta_1s]),),
-                        flat["shaft"] if options.angle_given else None,
-                        flat["max_alpha"] if options.diagnostics else None, options.stall_angle, flat.get("mach"))
+    mu, kp, b0, b1c, b1s = o["mu"], o["kp"], o["b0"], o["b1c"], o["b1s"]
+    moment_scale = -rotor.solidity * options.lift_slope / (2.0 * o["lock_number"]) * (o["flap_frequency"]**2 - 1.0)
+    o.update(
+        t1c=o["theta_1c"] - kp * b1c, t1s=o["theta_1s"] - kp * b1s,  # blade cyclic θ = θ_con − K_Pβ
+        cmx=moment_scale * b1s, cmy=moment_scale * b1c,  # C_M = −(σa/2γ)(ν_β² − 1)β₁
+        ct_over_sigma=o["ct"] / rotor.solidity, collective_root=o["collective"] - options.twist_root,
+        blade_collective=o["collective"] - kp * b0, area=reversed_flow_area(mu, rotor.root_cutout))
+    if options.tip_mach is not None:
+        o["mach"] = (1.0 + mu) * options.tip_mach  # advancing tip (1 + μ)ΩR/c
+    planes = reference_planes(hub_plane(o["shaft"], o["mean"], o["ch"], o["cy"], o["t1c"], o["t1s"], b1c, b1s),
+                              mu, o["ct"], kp)
+    flags = rotor_flags(0.0 if options.reversed_flow else mu,  # reversed flow is modelled when on
+                        o["ct_over_sigma"], (np.stack([o["collective"], b0, b1c, b1s, o["theta_1c"],
+                                                       o["theta_1s"]]),),
+                        o["shaft"] if options.angle_given else None,
+                        o["max_alpha"] if options.diagnostics else None, options.stall_angle, o.get("mach"))
     extra = [WAKE_SKEW_REVERSED if w == "wake_skew_above_90" else w for b in blocks for w in b["_warnings"]]
     if np.any(flat["table_clamped"]):
         extra.append(AIRFOIL_TABLE_RANGE)

@@ -225,9 +225,9 @@ def reference_planes(hub: PlaneQuantities, advance_ratio, thrust_coefficient,
                      pitch_flap_coupling: float = 0.0) -> ReferencePlanes:
     """The state in all four reference planes (notes §2.15; ``docs/physics/forward-rotor.md``).
 
-    The tilts of :data:`PLANES` are stacked and :func:`tilt`'s formulas applied once to all planes (the same
-    operations on the same numbers, so the same values as :func:`from_hub` plane by plane, which is used when the
-    inputs' shapes differ).
+    For arrays the tilts of :data:`PLANES` are stacked and :func:`tilt`'s formulas applied once to all planes (the
+    same operations on the same numbers, so the same values as :func:`from_hub` plane by plane, which is used when
+    the inputs' shapes differ); one state given as numpy floats is converted plane by plane with numpy floats.
 
     Parameters
     ----------
@@ -251,6 +251,10 @@ def reference_planes(hub: PlaneQuantities, advance_ratio, thrust_coefficient,
                             for v in (*values, *deltas, advance_ratio, thrust_coefficient)):
         planes = {name: from_hub(hub, name, advance_ratio, thrust_coefficient, pitch_flap_coupling) for name in PLANES}
         return ReferencePlanes(**planes)
+    if shape == ():  # one state: numpy-float arithmetic is cheaper than any stacking
+        deltas = [d[()] if type(d) is np.ndarray else d for d in deltas]  # 0-d arrays as numpy floats
+        return ReferencePlanes(**{name: tilt(hub, deltas[2 * k], deltas[2 * k + 1], advance_ratio, thrust_coefficient,
+                                             name) for k, name in enumerate(PLANES)})
     delta = np.array(deltas, dtype=float).reshape((len(PLANES), 2) + shape)
     delta_c, delta_s = delta[:, 0], delta[:, 1]
     angle = q.angle + delta_c  # Eq. (2.15): α′ = α + δ_c, as in tilt()
