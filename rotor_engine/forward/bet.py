@@ -26,6 +26,7 @@ operating variable broadcasts: a sweep is one call with arrays.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
@@ -37,6 +38,7 @@ from rotor_engine import airfoils as _airfoils
 from ..errors import ConvergenceError, OutsideValidityError, RotorEngineError, offending_indices
 from ..inflow.glauert import glauert_inflow
 from ..inflow.linear import LINEAR_INFLOW_MODELS, WAKE_SKEW_REVERSED, linear_inflow_gradients, wake_skew_angle
+from ..numerics.grids import per_rotor
 from ..numerics.harmonics import (
     EXTRA_POINTS,
     POINTS_PER_HARMONIC,
@@ -306,6 +308,11 @@ class _Options:
     lift_slope: float
     linear_lift: bool  # C_l = aα exactly (the notes' section)
     fixed_gain: bool  # linear lift and no Prandtl factor: F_z = G(U_Tθ − U_P) with G fixed by the grid
+    twist_reference: float  # twist(0.75) [rad]
+    twist_tip: float  # twist(1) − twist(0.75) [rad]
+    twist_root: float  # twist(0.75) − twist(0) [rad]
+    chord_scale: float  # b/(πRσ): σ(x)/σ = chord_scale·c(x)
+    constant_drag: float | None  # C_d of a linear airfoil with δ₁ = δ₂ = 0 (its polynomial is then δ₀ exactly)
 
 
 @dataclass(frozen=True)
@@ -327,6 +334,8 @@ class _Points:
         return self.mu.size
 
     def block(self, start: int, stop: int) -> _Points:
+        if start == 0 and stop >= self.size:  # the whole set (frozen: it can be shared)
+            return self
         return _Points(*(getattr(self, name)[start:stop] for name in self.__dataclass_fields__))
 
 
@@ -349,6 +358,11 @@ def _points(advance_ratio, collective, theta_1c, theta_1s, lock_number, flap_fre
              "pitch_flap_coupling", "inflow_ratio", "shaft_angle")
     given = (advance_ratio, collective, theta_1c, theta_1s, lock_number, flap_frequency, pitch_flap_coupling,
              np.nan if inflow_ratio is None else inflow_ratio, 0.0 if shaft_angle is None else shaft_angle)
+    if all(isinstance(v, float | int) for v in given):  # one operating point given as numbers: checked as numbers
+        mu, gamma, nu, alpha = (float(given[k]) for k in (0, 4, 5, 8))
+        if (all(math.isfinite(v) for k, v in enumerate(given) if k != 7 or inflow_ratio is not None)
+                and 0.0 <= mu <= MAX_ADVANCE_RATIO and gamma > 0.0 and nu >= 1.0 and abs(alpha) < 0.5 * np.pi):
+            return _Points(*np.array(given, dtype=float).reshape(len(names), 1)), ()
     try:
         values = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in given))
     except ValueError:
@@ -376,11 +390,23 @@ def _points(advance_ratio, collective, theta_1c, theta_1s, lock_number, flap_fre
     return _Points(*rows), shape
 
 
-def _options(rotor, *, inflow_ratio, shaft_angle, induced_power_factor, inflow_model, inflow_plane,
-             reversed_flow, drag, tip_loss, azimuth_points, radial_points, harmonics, tip_mach, stall_angle,
-             diagnostics, maps, tolerance, max_iterations) -> _Options:
+def _options(rotor, **settings) -> _Options:
+    """The checked model choices, kept with the rotor (:func:`~rotor_engine.numerics.grids.per_rotor`) for each
+    set of settings: they depend on the rotor and the settings only, and a sweep of single-point calls (trim, the
+    API) repeats them. Settings that cannot be hashed are checked afresh."""
     if not isinstance(rotor, Rotor):
         raise RotorEngineError("rotor must be a Rotor", parameter="rotor")
+    try:  # the type too: 12.0 == 12 but only the integer is a valid count
+        key = ("forward bet", *((name, type(value), value) for name, value in settings.items()))
+        hash(key)
+    except TypeError:
+        return _checked_options(rotor, **settings)
+    return per_rotor(rotor, key, lambda: _checked_options(rotor, **settings))
+
+
+def _checked_options(rotor, *, momentum, angle_given, induced_power_factor, inflow_model, inflow_plane,
+                     reversed_flow, drag, tip_loss, azimuth_points, radial_points, harmonics, tip_mach, stall_angle,
+                     diagnostics, maps, tolerance, max_iterations) -> _Options:
     _registry_key(inflow_model, LINEAR_INFLOW_MODELS, "inflow_model")
     _registry_key(inflow_plane, PLANES, "inflow_plane")
     drag_model = _registry_key(drag, DRAG_MODELS, "drag")
@@ -389,11 +415,10 @@ def _options(rotor, *, inflow_ratio, shaft_angle, induced_power_factor, inflow_m
     basis = fourier_basis(harmonics, _count(azimuth_points, "azimuth_points", 1))
     segments = 3 if tip_model.effective_radius is not None else 2
     radial_points = _count(radial_points, "radial_points", 4 * segments)
-    momentum = inflow_ratio is None
-    if momentum and shaft_angle is None:
+    if momentum and not angle_given:
         raise RotorEngineError("give either inflow_ratio (prescribed inflow) or shaft_angle (momentum inflow)",
                                parameter="inflow_ratio")
-    if inflow_model != "uniform" and shaft_angle is None:
+    if inflow_model != "uniform" and not angle_given:
         raise RotorEngineError(f"the {inflow_model} inflow distribution needs the plane angle (shaft_angle) to split "
                                "the inflow into its climb and induced parts", parameter="shaft_angle")
     if not (np.isfinite(induced_power_factor) and induced_power_factor > 0.0):
@@ -412,14 +437,23 @@ def _options(rotor, *, inflow_ratio, shaft_angle, induced_power_factor, inflow_m
         raise OutsideValidityError("the airfoil's lift-curve slope must be positive (it scales the Lock number)",
                                    parameter="airfoil")
     linear_lift = bool(getattr(airfoil, "is_plain_linear", False))
+    constant_drag = None
+    if type(airfoil).drag_coefficient is _airfoils.LinearAirfoil.drag_coefficient:
+        d0, d1, d2 = airfoil.drag_coefficients
+        if d1 == 0.0 and d2 == 0.0 and np.isfinite(d0):
+            constant_drag = float(d0)
     return _Options(
         rotor=rotor, basis=basis, radial_points=radial_points, reversed_flow=bool(reversed_flow), drag=drag_model,
         tip_loss=tip_model, inflow_model=inflow_model, inflow_plane=inflow_plane, momentum=momentum,
-        angle_given=shaft_angle is not None, induced_power_factor=float(induced_power_factor),
+        angle_given=angle_given, induced_power_factor=float(induced_power_factor),
         tip_mach=None if tip_mach is None else float(tip_mach), stall_angle=float(stall_angle),
         diagnostics=bool(diagnostics), maps=bool(maps), tolerance=float(tolerance),
         max_iterations=_count(max_iterations, "max_iterations", 1), lift_slope=lift_slope, linear_lift=linear_lift,
         fixed_gain=linear_lift and tip_model.factor is None,
+        twist_reference=rotor.twist(REFERENCE_STATION),
+        twist_tip=rotor.twist(1.0) - rotor.twist(REFERENCE_STATION),
+        twist_root=rotor.twist(REFERENCE_STATION) - rotor.twist(0.0),
+        chord_scale=rotor.blade_count / (np.pi * rotor.radius * rotor.solidity), constant_drag=constant_drag,
     )
 
 
@@ -447,6 +481,7 @@ class _LinearMoments:
     s2: np.ndarray  # Σ(c/c̄)Gx²
     pitch0: np.ndarray  # Σ(c/c̄)G U_Tθ_con
     pitch1: np.ndarray  # Σ(c/c̄)G U_Tθ_con x
+    pitch: np.ndarray  # (P, N, X) U_Tθ_con
 
 
 @dataclass(frozen=True)
@@ -465,17 +500,22 @@ class _Grid:
     linear: _LinearMoments | None
 
 
-def _segment_edges(x0: float, mu: np.ndarray, sin_psi: np.ndarray, upper: np.ndarray, betz: bool) -> list:
-    """Segment ends in x per (point, azimuth): split at the reversed-flow boundary x_b = −μ sin ψ where it lies on
-    the blade (else at the middle of the lifting span) and, with Betz, at B."""
+def _segment_edges(x0: float, mu: np.ndarray, sin_psi: np.ndarray, upper: np.ndarray, betz: bool) -> np.ndarray:
+    """Segment ends in x per (point, azimuth), shape (P, N, S + 1): split at the reversed-flow boundary
+    x_b = −μ sin ψ where it lies on the blade (else at the middle of the lifting span) and, with Betz, at B."""
     xb = -mu[:, None] * sin_psi[None, :]
     inside = (xb > x0 + SPLIT_MARGIN) & (xb < 1.0 - SPLIT_MARGIN)  # closer to an end: the reversed strip is negligible
     split = np.where(inside, xb, 0.5 * (x0 + upper[:, None]))
-    lower = np.full(xb.shape, x0)
+    edges = np.empty(xb.shape + (4 if betz else 3,))
+    edges[..., 0] = x0
+    edges[..., -1] = 1.0
     if not betz:
-        return [lower, split, np.ones_like(xb)]
-    b = np.broadcast_to(upper[:, None], xb.shape)
-    return [lower, np.minimum(split, b), np.maximum(split, b), np.ones_like(xb)]
+        edges[..., 1] = split
+    else:
+        b = upper[:, None]
+        np.minimum(split, b, out=edges[..., 1])
+        np.maximum(split, b, out=edges[..., 2])
+    return edges
 
 
 def _radial(*factors) -> np.ndarray:
@@ -484,27 +524,47 @@ def _radial(*factors) -> np.ndarray:
     return np.einsum(subscripts, *factors)
 
 
+@lru_cache(maxsize=16)
+def _unit_stations(radial_points: int, segments: int, prandtl: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The grid's stations on unit segments: nodes t and weights of each segment's Gauss rule side by side, and the
+    segment each belongs to, shape (X,) each (read-only). The segments share the points as evenly as they can; with
+    Prandtl's factor the last one maps t to 1 − (1 − t)², whose Jacobian 2(1 − t) makes F ∝ √(1 − x) smooth in t."""
+    counts = [radial_points // segments + (k < radial_points % segments) for k in range(segments)]
+    nodes, weights = [], []
+    for k, count in enumerate(counts):
+        t, wt = _gauss_unit(count)
+        if k == segments - 1 and prandtl:
+            t, wt = 1.0 - (1.0 - t) ** 2, 2.0 * (1.0 - t) * wt  # x = lo + L(1 − (1 − t)²)
+        nodes.append(t)
+        weights.append(wt)
+    segment = np.repeat(np.arange(segments), counts)
+    nodes, weights = np.concatenate(nodes), np.concatenate(weights)
+    for array in (nodes, weights, segment):
+        array.setflags(write=False)
+    return nodes, weights, segment
+
+
 def _stations(options: _Options, points: _Points, upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Gauss–Legendre stations and weights, shape (P, N, X), on the segments of :func:`_segment_edges`."""
-    edges = _segment_edges(options.rotor.root_cutout, points.mu, options.basis.sin, upper,
-                           options.tip_loss.effective_radius is not None)
-    segments = len(edges) - 1
-    counts = [options.radial_points // segments + (k < options.radial_points % segments) for k in range(segments)]
-    shape = edges[0].shape + (options.radial_points,)
-    x, weight = np.empty(shape), np.empty(shape)
-    start = 0
-    for k, count in enumerate(counts):
-        nodes, weights = _gauss_unit(count)
-        if k == segments - 1 and options.tip_loss.factor is not None:
-            # Prandtl's F ∝ √(1 − x) at the tip: x = lo + L(1 − (1 − t)²) makes the integrand smooth in t
-            nodes, weights = 1.0 - (1.0 - nodes) ** 2, 2.0 * (1.0 - nodes) * weights
-        length = (edges[k + 1] - edges[k])[..., None]
-        part = slice(start, start + count)
-        np.multiply(length, nodes, out=x[..., part])
-        x[..., part] += edges[k][..., None]
-        np.multiply(length, weights, out=weight[..., part])
-        start += count
-    return x, weight
+    betz = options.tip_loss.effective_radius is not None
+    edges = _segment_edges(options.rotor.root_cutout, points.mu, options.basis.sin, upper, betz)
+    nodes, weights, segment = _unit_stations(options.radial_points, edges.shape[-1] - 1,
+                                             options.tip_loss.factor is not None)
+    segments = edges.shape[-1] - 1
+    if options.radial_points % segments:  # unequal segments: each station's own segment ends
+        lower = edges[..., segment]
+        length = edges[..., segment + 1]
+        length -= lower  # each station's segment length L
+        x = length * nodes
+        x += lower  # x = lo + Lt
+        return x, length * weights
+    lower = edges[..., :-1, None]  # equal segments: broadcast over (segment, node), no gather
+    length = edges[..., 1:, None] - lower
+    shape = (segments, options.radial_points // segments)
+    x = length * nodes.reshape(shape)
+    x += lower  # x = lo + Lt
+    grid_shape = edges.shape[:-1] + (options.radial_points,)
+    return x.reshape(grid_shape), (length * weights.reshape(shape)).reshape(grid_shape)
 
 
 def _grid(options: _Options, points: _Points, upper: np.ndarray) -> _Grid:
@@ -519,9 +579,9 @@ def _grid(options: _Options, points: _Points, upper: np.ndarray) -> _Grid:
         w[w == 0.0] = 1.0  # only at zero-length segments (x_b = B), whose weights vanish
         lift = (x < upper[:, None, None]).astype(float)
     # local solidity over the rotor's: σ(x)/σ = b c(x)/(πRσ)
-    solidity_weight = rotor.chord(x) * (weight * (rotor.blade_count / (np.pi * rotor.radius * rotor.solidity)))
+    solidity_weight = rotor.chord(x) * (weight * options.chord_scale)
     theta = rotor.twist(x)
-    theta += (points.collective[:, None] - rotor.twist(REFERENCE_STATION) + points.theta_1c[:, None] * basis.cos
+    theta += (points.collective[:, None] - options.twist_reference + points.theta_1c[:, None] * basis.cos
               + points.theta_1s[:, None] * basis.sin)[..., None]  # θ_con = θ_0.75 + Δtwist + θ₁c cos ψ + θ₁s sin ψ
     mach = None
     if options.tip_mach is not None:
@@ -535,7 +595,7 @@ def _grid(options: _Options, points: _Points, upper: np.ndarray) -> _Grid:
         weighted = solidity_weight * gain
         pitch = ut * theta
         linear = _LinearMoments(gain, _radial(weighted), _radial(weighted, x), _radial(weighted, x, x),
-                                _radial(weighted, pitch), _radial(weighted, pitch, x))
+                                _radial(weighted, pitch), _radial(weighted, pitch, x), pitch)
     return _Grid(x, weight, solidity_weight, ut, w, theta, lift, mach, upper, linear)
 
 
@@ -553,10 +613,15 @@ class _Inflow:
     ky: np.ndarray
     wake_skew: np.ndarray
     warnings: tuple[str, ...]
+    uniform: bool = False  # k_x = k_y = 0: the gradient terms vanish and are left out
 
     def gradient(self, sin_psi, cos_psi) -> np.ndarray:
         """λ_i(k_x cos ψ + k_y sin ψ), shape (P, ...) for azimuth arrays broadcast against (P, ...)."""
         return self.induced[:, None] * (self.kx[:, None] * cos_psi + self.ky[:, None] * sin_psi)
+
+    def rate(self, beta_dot, sin_psi, cos_psi) -> np.ndarray:
+        """dU_P/dx = λ_i(k_x cos ψ + k_y sin ψ) + β′ at the azimuths of ``beta_dot`` (P, ...)."""
+        return beta_dot if self.uniform else self.gradient(sin_psi, cos_psi) + beta_dot
 
 
 @dataclass(frozen=True)
@@ -576,8 +641,11 @@ class _Tilt:
 
     offset: np.ndarray  # (P,)
     rate: np.ndarray  # (P, 2)
+    fixed: bool = False  # rate = 0 (the hub plane itself): δ_c = offset
 
     def __call__(self, flap: np.ndarray) -> np.ndarray:
+        if self.fixed:
+            return self.offset
         return self.offset + self.rate[:, 0] * flap[:, 1] + self.rate[:, 1] * flap[:, 2]
 
 
@@ -586,7 +654,7 @@ def _tilt(options: _Options, points: _Points) -> _Tilt:
     zero = np.zeros_like(points.mu)
     kp = points.kp
     if options.inflow_plane == "hub":
-        return _Tilt(zero, np.zeros((points.size, 2)))
+        return _Tilt(zero, np.zeros((points.size, 2)), fixed=True)
 
     def delta(b1c, b1s):
         hub = hub_plane(zero, zero, zero, zero, points.theta_1c - kp * b1c, points.theta_1s - kp * b1s, b1c, b1s)
@@ -607,7 +675,7 @@ def _inflow(options: _Options, points: _Points, mean: np.ndarray, flap: np.ndarr
     tip_path_mean = mean + mu * flap[:, 1]  # λ_TPP = λ_HP + μβ₁c (§2.15)
     if options.inflow_model == "uniform":
         zero = np.zeros(mu.shape)
-        return _Inflow(mean, climb, induced, zero, zero, wake_skew_angle(mu, tip_path_mean), ())
+        return _Inflow(mean, climb, induced, zero, zero, wake_skew_angle(mu, tip_path_mean), (), uniform=True)
     gradients = linear_inflow_gradients(options.inflow_model, mu, tip_path_mean)
     kx, ky = (np.broadcast_to(np.asarray(v, dtype=float), mu.shape) for v in (gradients.kx, gradients.ky))
     return _Inflow(mean, climb, induced, kx, ky, np.broadcast_to(gradients.wake_skew, mu.shape), gradients.warnings)
@@ -631,17 +699,28 @@ def _inflow_field(inflow: _Inflow, grid: _Grid, basis: FourierBasis) -> np.ndarr
     return inflow.mean[:, None, None] + inflow.gradient(basis.sin, basis.cos)[..., None] * grid.x
 
 
-def _cells(options: _Options, points: _Points, grid: _Grid, flap: np.ndarray, inflow: _Inflow) -> _Cells:
-    """Section angle of attack and normal force on the grid (notes §2.12; ``docs/physics/forward-bet.md``)."""
+def _flap_motion(basis: FourierBasis, flap: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """β and β′ on the basis' azimuths, shape (P, N) each, for the flap coefficients (P, 2H + 1)."""
+    return flap @ basis.values.T, flap @ basis.first.T
+
+
+def _cells(options: _Options, points: _Points, grid: _Grid, flap: np.ndarray, inflow: _Inflow,
+           motion: tuple[np.ndarray, np.ndarray] | None = None) -> _Cells:
+    """Section angle of attack and normal force on the grid (notes §2.12; ``docs/physics/forward-bet.md``);
+    ``motion`` is (β, β′) from :func:`_flap_motion` when the caller has it."""
     basis = options.basis
-    beta, beta_dot = flap @ basis.values.T, flap @ basis.first.T
+    beta, beta_dot = motion or _flap_motion(basis, flap)
     offset = inflow.mean[:, None] + points.mu[:, None] * basis.cos * beta  # U_P = offset + x·rate
-    rate = inflow.gradient(basis.sin, basis.cos) + beta_dot
+    rate = inflow.rate(beta_dot, basis.sin, basis.cos)
     up = grid.x * rate[..., None]
     up += offset[..., None]  # U_P = λ + xβ′ + μβ cos ψ
-    theta = grid.theta if not points.kp.any() else grid.theta - (points.kp[:, None] * beta)[..., None]  # θ − K_Pβ
-    normal = grid.ut * theta
-    normal -= up  # U_Tθ − U_P
+    if points.kp.any():
+        pitch = grid.ut * (grid.theta - (points.kp[:, None] * beta)[..., None])  # U_Tθ, θ = θ_con − K_Pβ
+    elif grid.linear is not None:
+        pitch = grid.linear.pitch  # U_Tθ_con, kept with the grid
+    else:
+        pitch = grid.ut * grid.theta
+    normal = pitch - up  # U_Tθ − U_P
     alpha = normal / grid.w  # α = (U_Tθ − U_P)/w
     if grid.linear is not None:
         return _Cells(beta, up, alpha, grid.linear.gain * normal, grid.linear.gain)  # F_z = (a/2)w(U_Tθ − U_P)
@@ -654,23 +733,27 @@ def _cells(options: _Options, points: _Points, grid: _Grid, flap: np.ndarray, in
     return _Cells(beta, up, alpha, fz, 0.5 * cl_slope * factor * grid.w)
 
 
-def _section_moments(options: _Options, points: _Points, grid: _Grid, flap: np.ndarray, inflow: _Inflow):
+def _section_moments(options: _Options, points: _Points, grid: _Grid, flap: np.ndarray, inflow: _Inflow,
+                     motion: tuple[np.ndarray, np.ndarray]):
     """Per azimuth: Σ(c/c̄)F_z, Σ(c/c̄)xF_z and the slope moments Σ(c/c̄)g x^k (k = 0, 1, 2); the cells too when
-    they had to be evaluated (general airfoil or Prandtl factor)."""
+    they had to be evaluated (general airfoil or Prandtl factor). ``motion`` is (β, β′) of :func:`_flap_motion`."""
     linear = grid.linear
     if linear is None:
-        cells = _cells(options, points, grid, flap, inflow)
+        cells = _cells(options, points, grid, flap, inflow, motion)
         fz, g = grid.solidity_weight * cells.fz, grid.solidity_weight * cells.slope
         return (_radial(fz), _radial(fz, grid.x), _radial(g), _radial(g, grid.x), _radial(g, grid.x, grid.x)), cells
     basis, mu = options.basis, points.mu[:, None]
-    beta, beta_dot = flap @ basis.values.T, flap @ basis.first.T
+    beta, beta_dot = motion
     offset = inflow.mean[:, None] + mu * basis.cos * beta  # U_P = offset + x·rate
-    rate = inflow.gradient(basis.sin, basis.cos) + beta_dot
-    coupling = points.kp[:, None] * beta  # θ = θ_con − K_Pβ
+    rate = inflow.rate(beta_dot, basis.sin, basis.cos)
     s0, s1, s2 = linear.s0, linear.s1, linear.s2
-    ut0, ut1 = s1 + mu * basis.sin * s0, s2 + mu * basis.sin * s1  # Σ(c/c̄)G U_T x^k, U_T = x + μ sin ψ
-    thrust = linear.pitch0 - coupling * ut0 - offset * s0 - rate * s1  # Σ(c/c̄)G(U_Tθ − U_P)
-    moment = linear.pitch1 - coupling * ut1 - offset * s1 - rate * s2
+    thrust, moment = linear.pitch0, linear.pitch1  # Σ(c/c̄)G(U_Tθ − U_P) x^k, k = 0, 1
+    if points.kp.any():  # θ = θ_con − K_Pβ
+        coupling = points.kp[:, None] * beta
+        ut0, ut1 = s1 + mu * basis.sin * s0, s2 + mu * basis.sin * s1  # Σ(c/c̄)G U_T x^k, U_T = x + μ sin ψ
+        thrust, moment = thrust - coupling * ut0, moment - coupling * ut1
+    thrust = thrust - offset * s0 - rate * s1
+    moment = moment - offset * s1 - rate * s2
     return (thrust, moment, s0, s1, s2), None
 
 
@@ -709,9 +792,10 @@ def _evaluate(options: _Options, points: _Points, grid: _Grid, tilt: _Tilt, z: n
     mu = points.mu
     delta_c = tilt(flap)
     inflow = _inflow(options, points, mean, flap, delta_c)
-    (thrust, moment, *slopes), cells = _section_moments(options, points, grid, flap, inflow)
+    motion = _flap_motion(basis, flap)
+    (thrust, moment, *slopes), cells = _section_moments(options, points, grid, flap, inflow, motion)
     lock = (points.lock_number / options.lift_slope)[:, None]  # γ/a
-    beta = flap @ basis.values.T
+    beta = motion[0]
     residual = np.empty((points.size, n + 1))
     residual[:, :n] = (flap @ basis.second.T + points.flap_frequency[:, None] ** 2 * beta
                        - lock * moment) @ basis.projection.T  # M = (γ/a)Σ x(c/c̄)F_z
@@ -746,10 +830,14 @@ def _jacobian(options: _Options, points: _Points, tilt: _Tilt, evaluation: _Eval
     s0, s1, s2 = evaluation.slopes
     inflow = evaluation.inflow
     lock = (points.lock_number / options.lift_slope)[:, None]
-    gradient = (inflow.kx[:, None] * basis.cos + inflow.ky[:, None] * basis.sin) * (inflow.induced != 0.0)[:, None]
+    if inflow.uniform:
+        s1_mean, s0_mean = s1, s0  # Σ(c/c̄)g(1 + x(k_x cos ψ + k_y sin ψ))x^k with k_x = k_y = 0
+    else:
+        gradient = (inflow.kx[:, None] * basis.cos + inflow.ky[:, None] * basis.sin) * (inflow.induced != 0.0)[:, None]
+        s1_mean, s0_mean = s1 + gradient * s2, s0 + gradient * s1
     jacobian = np.zeros((points.size, n + 1, n + 1))
     jacobian[:, :n, :n] = flap_block
-    jacobian[:, :n, n] = (lock * (s1 + gradient * s2)) @ basis.projection.T  # −∂M/∂λ_HP, projected
+    jacobian[:, :n, n] = (lock * s1_mean) @ basis.projection.T  # −∂M/∂λ_HP, projected
     row = jacobian[:, n, :]  # inflow row
     if evaluation.momentum is None:  # λ_HP − (λ′ − μδ_c)
         row[:, n] = 1.0
@@ -758,7 +846,7 @@ def _jacobian(options: _Options, points: _Points, tilt: _Tilt, evaluation: _Eval
         slope, thrust_gain = evaluation.momentum
         dct_dbeta = -(kp[:, None] * (s1 + mu_ * basis.sin * s0) + mu_ * basis.cos * s0)  # ∂C_T/∂β per azimuth
         dct_db = (sigma / basis.points) * (dct_dbeta @ basis.values - s1 @ basis.first)
-        dct_dmean = -sigma * (s0 + gradient * s1).mean(-1)
+        dct_dmean = -sigma * s0_mean.mean(-1)
         kappa = options.induced_power_factor
         row[:, n] = slope - thrust_gain * dct_dmean
         row[:, :n] = -thrust_gain[:, None] * dct_db
@@ -786,18 +874,23 @@ def _initial_state(options: _Options, points: _Points) -> tuple[np.ndarray, np.n
     rotor = options.rotor
     n = options.basis.size
     z = np.zeros((points.size, n + 1))
+    betz = options.tip_loss.effective_radius
+    if not options.momentum and betz is None:  # nothing needs the thrust estimate
+        z[:, n] = points.inflow
+        return z, np.ones(points.size)
     ct = np.maximum(rotor.solidity * options.lift_slope * points.collective / 6.0 * (1.0 + 1.5 * points.mu**2), 1e-4)
     if options.momentum:  # λ_i = κC_T/(2√(μ² + C_T/2)), Glauert's with the hover inflow in the root
         z[:, n] = points.mu * np.tan(points.angle) + options.induced_power_factor * ct / (
             2.0 * np.sqrt(points.mu**2 + 0.5 * ct))
     else:
         z[:, n] = points.inflow
-    betz = options.tip_loss.effective_radius
     upper = np.ones(points.size) if betz is None else betz(ct, rotor.blade_count)
     return z, upper
 
 
 def _check_upper(options: _Options, upper: np.ndarray) -> None:
+    if options.tip_loss.effective_radius is None:  # B = 1 > x₀
+        return
     if np.any(upper <= options.rotor.root_cutout):
         raise OutsideValidityError("Betz's effective radius falls inside the root cut-out", parameter="tip_loss",
                                    indices=offending_indices(upper <= options.rotor.root_cutout))
@@ -876,8 +969,11 @@ def _solve(options: _Options, points: _Points) -> _Solution:
 def _loads(options: _Options, points: _Points, grid: _Grid, cells: _Cells, evaluation: _Evaluation) -> dict:
     """Rotor coefficients and the energy terms from the converged section state (notes §2.12)."""
     rotor, basis, inflow = options.rotor, options.basis, evaluation.inflow
-    x = grid.x if _airfoils.is_spanwise(rotor.airfoil) else None
-    cd = np.asarray(_airfoils.section_drag_coefficient(rotor.airfoil, cells.alpha, grid.mach, x), dtype=float)
+    if options.constant_drag is not None:
+        cd = options.constant_drag  # δ₀ + δ₁α + δ₂α² with δ₁ = δ₂ = 0, Eq. (2.1.6)
+    else:
+        x = grid.x if _airfoils.is_spanwise(rotor.airfoil) else None
+        cd = np.asarray(_airfoils.section_drag_coefficient(rotor.airfoil, cells.alpha, grid.mach, x), dtype=float)
     ur = points.mu[:, None] * basis.cos  # U_R = μ cos ψ
     drag_x, drag_r = options.drag.forces(0.5 * cd, grid.ut, ur[..., None], grid.w)
     if grid.lift is None:
@@ -894,7 +990,9 @@ def _loads(options: _Options, points: _Points, grid: _Grid, cells: _Cells, evalu
         radial_drag = _radial(grid.solidity_weight, drag_r)
         radial_force = radial_force + radial_drag
         dissipation = dissipation + ur * radial_drag
-    inflow_force = inflow.mean[:, None] * thrust + inflow.gradient(basis.sin, basis.cos) * evaluation.moment  # ΣλF_z
+    inflow_force = inflow.mean[:, None] * thrust  # ΣλF_z
+    if not inflow.uniform:
+        inflow_force = inflow_force + inflow.gradient(basis.sin, basis.cos) * evaluation.moment
     scale = rotor.solidity / basis.points  # σ⟨·⟩
     return {
         "ct": scale * thrust.sum(-1),  # C_T = σ⟨∫F_z⟩
@@ -924,9 +1022,9 @@ def _angle_at(options: _Options, points: _Points, flap: np.ndarray, inflow: _Inf
     beta, beta_dot = evaluate(options.basis, flap[:, None, :], psi)
     s, c = np.sin(psi), np.cos(psi)
     pitch_psi = points.theta_1c[:, None] * c + points.theta_1s[:, None] * s - points.kp[:, None] * beta
-    pitch_x = points.collective[:, None] + rotor.twist(x) - rotor.twist(REFERENCE_STATION)
+    pitch_x = points.collective[:, None] + rotor.twist(x) - options.twist_reference
     offset = inflow.mean[:, None] + mu * c * beta  # U_P = offset + x·rate
-    rate = inflow.gradient(s, c) + beta_dot
+    rate = inflow.rate(beta_dot, s, c)
     ut = x[:, None, :] + (mu * s)[..., None]
     valid = ut > STALL_SEARCH_MIN_UT
     ratio = (offset[..., None] + x[:, None, :] * rate[..., None]) / np.where(valid, ut, 1.0)
@@ -1002,12 +1100,15 @@ def _retreating_rows(harmonics: int) -> tuple[np.ndarray, np.ndarray, float, flo
 def _retreating_tip(options: _Options, points: _Points, flap: np.ndarray, inflow: _Inflow) -> np.ndarray:
     """α(1, 270°) = θ − U_P/U_T of the solution, as :func:`_angle_at` gives it at that one station (−inf where
     U_T = 1 − μ ≤ 0.05), NaN for μ ≥ 1 (U_T ≤ 0)."""
-    rotor, mu = options.rotor, points.mu
+    mu = points.mu
     values, slopes, s, c = _retreating_rows(options.basis.harmonics)
     beta, beta_dot = flap @ values, flap @ slopes
-    pitch = (points.collective + (rotor.twist(1.0) - rotor.twist(REFERENCE_STATION)) + points.theta_1c * c
+    pitch = (points.collective + options.twist_tip + points.theta_1c * c
              + points.theta_1s * s - points.kp * beta)
-    up = inflow.mean + mu * c * beta + inflow.gradient(s, c)[:, 0] + beta_dot  # U_P at x = 1
+    up = inflow.mean + mu * c * beta  # U_P at x = 1
+    if not inflow.uniform:
+        up = up + inflow.gradient(s, c)[:, 0]
+    up = up + beta_dot
     ut = 1.0 + mu * s
     valid = ut > STALL_SEARCH_MIN_UT
     alpha = np.where(valid, pitch - up / np.where(valid, ut, 1.0), -np.inf)
@@ -1061,7 +1162,8 @@ def _joined(blocks: list[dict], key: str) -> np.ndarray:
 
 def _shaped(value: np.ndarray, shape: tuple[int, ...]):
     """A flat per-point array in the operating points' shape; a float for a single point."""
-    value = np.asarray(value)
+    if type(value) is not np.ndarray:
+        value = np.asarray(value)
     if not shape and value.ndim == 1:
         return value[0]  # a numpy scalar (np.float64 is a float)
     return value.reshape(shape + value.shape[1:])
@@ -1182,7 +1284,7 @@ def forward_rotor(
         The Newton iteration did not meet ``tolerance`` within ``max_iterations``.
     """
     options = _options(
-        rotor, inflow_ratio=inflow_ratio, shaft_angle=shaft_angle,
+        rotor, momentum=inflow_ratio is None, angle_given=shaft_angle is not None,
         induced_power_factor=induced_power_factor, inflow_model=inflow_model, inflow_plane=inflow_plane,
         reversed_flow=reversed_flow, drag=drag, tip_loss=tip_loss, azimuth_points=azimuth_points,
         radial_points=radial_points, harmonics=harmonics, tip_mach=tip_mach, stall_angle=stall_angle,
@@ -1195,29 +1297,36 @@ def forward_rotor(
 
 
 def _result(options: _Options, points: _Points, shape: tuple[int, ...], blocks: list[dict]) -> ForwardRotorResult:
-    rotor, mu, kp = options.rotor, points.mu, points.kp
-    flat = {key: _joined(blocks, key) for key in blocks[0] if not key.startswith(("_", "map_"))}
+    """The result in the operating points' shape; the derived quantities are computed on the shaped values (numpy
+    floats for one point, where their arithmetic is cheapest)."""
+    rotor = options.rotor
+    if len(blocks) == 1:
+        flat = {key: value for key, value in blocks[0].items() if not key.startswith(("_", "map_"))}
+    else:
+        flat = {key: _joined(blocks, key) for key in blocks[0] if not key.startswith(("_", "map_"))}
     flap = flat["flap"]
-    b0, b1c, b1s = flap[:, 0], flap[:, 1], flap[:, 2]
-    moment_scale = -rotor.solidity * options.lift_slope / (2.0 * points.lock_number) * (points.flap_frequency**2 - 1.0)
-    twist_root = rotor.twist(REFERENCE_STATION) - rotor.twist(0.0)
-    flat.update(
-        b0=b0, b1c=b1c, b1s=b1s, mu=mu, kp=kp, collective=points.collective,
-        t1c=points.theta_1c - kp * b1c, t1s=points.theta_1s - kp * b1s,  # blade cyclic θ = θ_con − K_Pβ
-        shaft=flat["shaft"] if options.angle_given else np.zeros_like(mu),  # α_HP = α′ − δ_c
-        cmx=moment_scale * b1s, cmy=moment_scale * b1c,  # C_M = −(σa/2γ)(ν_β² − 1)β₁
-        ct_over_sigma=flat["ct"] / rotor.solidity, collective_root=points.collective - twist_root,
-        blade_collective=points.collective - kp * b0, area=reversed_flow_area(mu, rotor.root_cutout))
-    if options.tip_mach is not None:
-        flat["mach"] = (1.0 + mu) * options.tip_mach  # advancing tip (1 + μ)ΩR/c
+    flat.update(b0=flap[:, 0], b1c=flap[:, 1], b1s=flap[:, 2], mu=points.mu, kp=points.kp,
+                collective=points.collective, theta_1c=points.theta_1c, theta_1s=points.theta_1s,
+                lock_number=points.lock_number, flap_frequency=points.flap_frequency)
+    if not options.angle_given:
+        flat["shaft"] = np.zeros_like(points.mu)  # α_HP = α′ − δ_c; 0 when no angle was given
     o = {key: _shaped(value, shape) for key, value in flat.items()}
-    planes = reference_planes(hub_plane(o["shaft"], o["mean"], o["ch"], o["cy"], o["t1c"], o["t1s"], o["b1c"],
-                                        o["b1s"]), o["mu"], o["ct"], o["kp"])
-    flags = rotor_flags(np.zeros_like(mu) if options.reversed_flow else mu,  # reversed flow is modelled when on
-                        flat["ct_over_sigma"], (np.stack([points.collective, b0, b1c, b1s, points.theta_1c,
-                                                          points.theta_1s]),),
-                        flat["shaft"] if options.angle_given else None,
-                        flat["max_alpha"] if options.diagnostics else None, options.stall_angle, flat.get("mach"))
+    mu, kp, b0, b1c, b1s = o["mu"], o["kp"], o["b0"], o["b1c"], o["b1s"]
+    moment_scale = -rotor.solidity * options.lift_slope / (2.0 * o["lock_number"]) * (o["flap_frequency"]**2 - 1.0)
+    o.update(
+        t1c=o["theta_1c"] - kp * b1c, t1s=o["theta_1s"] - kp * b1s,  # blade cyclic θ = θ_con − K_Pβ
+        cmx=moment_scale * b1s, cmy=moment_scale * b1c,  # C_M = −(σa/2γ)(ν_β² − 1)β₁
+        ct_over_sigma=o["ct"] / rotor.solidity, collective_root=o["collective"] - options.twist_root,
+        blade_collective=o["collective"] - kp * b0, area=reversed_flow_area(mu, rotor.root_cutout))
+    if options.tip_mach is not None:
+        o["mach"] = (1.0 + mu) * options.tip_mach  # advancing tip (1 + μ)ΩR/c
+    planes = reference_planes(hub_plane(o["shaft"], o["mean"], o["ch"], o["cy"], o["t1c"], o["t1s"], b1c, b1s),
+                              mu, o["ct"], kp)
+    flags = rotor_flags(0.0 if options.reversed_flow else mu,  # reversed flow is modelled when on
+                        o["ct_over_sigma"], (np.stack([o["collective"], b0, b1c, b1s, o["theta_1c"],
+                                                       o["theta_1s"]]),),
+                        o["shaft"] if options.angle_given else None,
+                        o["max_alpha"] if options.diagnostics else None, options.stall_angle, o.get("mach"))
     extra = [WAKE_SKEW_REVERSED if w == "wake_skew_above_90" else w for b in blocks for w in b["_warnings"]]
     if np.any(flat["table_clamped"]):
         extra.append(AIRFOIL_TABLE_RANGE)
