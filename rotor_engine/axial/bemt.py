@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 import threading
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Literal, get_args
 
 import numpy as np
@@ -642,6 +642,10 @@ class _PointPath:
     sa8: np.ndarray
     half_sigma_x2: np.ndarray
     half_sigma_x3: np.ndarray
+    half_sigma_x2_a: np.ndarray  # σx²a/2: dC_T/dx = (σx²a/2)α
+    profile: np.ndarray | None  # (σ/2)C_d x³ of a constant C_d (d1 = d2 = 0), else None
+    lift_slope: float
+    highest_pitch: float  # max(twist − twist(0.75)): θ ≤ θ_0.75 + highest_pitch at every station [rad]
     corrections: dict  # integer j → the hover tip-loss correction at collective j·CORRECTION_STEP, see _correction
     least_collective: float  # above it θ(x)x > 0 at every station [rad]
     least_sa16: float  # min σa/16: C ≥ σa/32 > 0 at every F in [0, 1] while λ_c is below it [-]
@@ -669,13 +673,19 @@ def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
         return None
     row = {name: np.array(value)[None] for name, value in dict(
         x=st.x, x_squared=st.x * st.x, x4=4.0 * st.x, sigma=st.sigma, twist=st.twist, neg_k=-st.k_tip, sa16=st.sa16, sa16_squared=st.sa16_squared,
-        sa8=st.sa8, half_sigma_x2=st.half_sigma_x2, half_sigma_x3=st.half_sigma_x3).items()}
+        sa8=st.sa8, half_sigma_x2=st.half_sigma_x2, half_sigma_x3=st.half_sigma_x3,
+        half_sigma_x2_a=st.half_sigma_x2 * airfoil.lift_curve_slope).items()}
+    d0, d1, d2 = airfoil.drag_coefficients
+    if d1 == 0.0 and d2 == 0.0:
+        row["profile"] = st.half_sigma_x3[None] * d0
     for array in row.values():
         array.flags.writeable = False
+    row.setdefault("profile", None)
     least = float(np.max(float(st.twist_reference) - st.twist))
     weight = st.weight[None]
     return _PointPath(stations=st, weight=weight, twist_reference=float(st.twist_reference), corrections={},
-                      least_collective=least + _PITCH_MARGIN, least_sa16=float(np.min(st.sa16)),
+                      least_collective=least + _PITCH_MARGIN, lift_slope=float(airfoil.lift_curve_slope),
+                      highest_pitch=float(np.max(st.twist - float(st.twist_reference))), least_sa16=float(np.min(st.sa16)),
                       stall=getattr(airfoil, "stall_angle", None), drag=tuple(airfoil.drag_coefficients), **row)
 
 
@@ -804,49 +814,48 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
     if not lam_c <= p.least_sa16:  # so C = σa/16 − Fλ_c/2 ≥ σa/32 > 0 whatever F
         return None
     lam, theta, converged, iterations = _solve_point(p, collective, lam_c, tolerance, max_iterations)
-    st = p.stations
-    x, w = p.x, st.weight
-    m = np.maximum(lam, FLOOR)  # F at the answer, as combined_loss computes it (λ ≥ 0)
-    np.divide(p.neg_k, m, m)
-    np.exp(m, m)
-    F = np.arccos(m, m)
-    F *= 2.0 / np.pi
-    phi = lam / x  # small-angle inflow angle, §2.5
-    alpha = theta - phi
-    cl = rotor.airfoil.lift_curve_slope * alpha  # Eq. (2.1.4)
-    d0, d1, d2 = p.drag
-    cd = d0 + d1 * alpha + d2 * (alpha * alpha)  # Eq. (2.1.6)
-    rows = np.empty((5, lam.shape[1]))  # dC_T/dx, dC_Q/dx, λ_i dC_T/dx, dC_P0/dx, λx: integrated in one product
-    dct, dcq, dcpi, dcq0, lam_x = rows[0:1], rows[1:2], rows[2:3], rows[3:4], rows[4:5]
-    np.multiply(p.half_sigma_x2, cl, dct)  # dC_T/dx = (σ/2) C_l x², Eq. (2.5.35)
-    np.multiply(p.half_sigma_x3, cd, dcq0)  # (σ/2) C_d x³
+    n = lam.shape[1]
+    block = np.empty((7, n))  # φ, α, then the five rows integrated in one product
+    phi, alpha, dct, dcq, dcpi, dcq0, lam_x = block.reshape(7, 1, n)  # (1, n) views
+    np.divide(lam, p.x, phi)  # small-angle inflow angle, §2.5
+    np.subtract(theta, phi, alpha)
+    np.multiply(p.half_sigma_x2_a, alpha, dct)  # dC_T/dx = (σ/2) C_l x², C_l = aα, Eqs. (2.1.4), (2.5.35)
+    cd = None
+    if p.profile is None:
+        d0, d1, d2 = p.drag
+        cd = d0 + d1 * alpha + d2 * (alpha * alpha)  # Eq. (2.1.6)
+        np.multiply(p.half_sigma_x3, cd, dcq0)  # (σ/2) C_d x³
+    else:
+        np.copyto(dcq0, p.profile)
     np.multiply(dct, lam, dcq)
     dcq += dcq0  # dC_Q/dx = (σ/2)(φ C_l + C_d) x³, §2.5
-    lam_i = lam - lam_c if lam_c != 0.0 else lam
-    np.multiply(lam_i, dct, dcpi)
-    np.multiply(lam, x, lam_x)
-    momentum = np.multiply(F, lam)
-    momentum *= lam_i
-    momentum *= p.x4  # 4Fλ(λ − λ_c)x
-    residual_ = float(np.abs(np.subtract(dct, momentum, momentum), momentum).max())  # Eq. (2.5.37)
-    stalled = alpha > p.stall if p.stall is not None else np.zeros(lam.shape, dtype=bool)
-    mach = None
-    if conditions.speed_of_sound is not None:  # as _mach: ΩR√(x² + λ²)/a, which a plain linear airfoil ignores
-        mach = np.multiply(lam, lam)
-        mach += p.x_squared
-        np.sqrt(mach, mach)
-        mach = tip_speed * mach / conditions.speed_of_sound
-    ct_, cq_, cpi_, cp0_, lam_x_ = (rows @ w).tolist()
-    if not (converged and ct_ > 0.0 and cq_ > 0.0) or np.count_nonzero(stalled):  # a flag, error or warning: _result
+    if lam_c != 0.0:
+        np.subtract(lam, lam_c, dcpi)
+        dcpi *= dct
+    else:
+        np.multiply(lam, dct, dcpi)  # λ_i dC_T/dx
+    np.multiply(lam, p.x, lam_x)
+    ct_, cq_, cpi_, cp0_, lam_x_ = (block[2:] @ p.stations.weight).tolist()
+    # α = θ − λ/x ≤ θ ≤ θ_0.75 + highest_pitch: no station can stall below that
+    stalled = None
+    if p.stall is not None and collective + p.highest_pitch >= p.stall - 1e-12:
+        stalled = alpha > p.stall
+        if not np.count_nonzero(stalled):
+            stalled = None
+    loads = (p, lam, theta, lam_c, tip_speed, conditions.speed_of_sound, phi, alpha, cd, dct, dcq, stalled)
+    if not (converged and ct_ > 0.0 and cq_ > 0.0) or stalled is not None:  # a flag, error or warning: _result
+        st = p.stations
+        stations_, residual_ = _point_stations(*loads)
         s = _Setup(rotor=rotor, stations=st, tip_speed=tip_speed, speed_of_sound=conditions.speed_of_sound,
                    tolerance=tolerance, max_iterations=max_iterations, tip_loss_name="prandtl")
         ct, cq, cpi, cp0 = np.array([ct_]), np.array([cq_]), np.array([cpi_]), np.array([cp0_])
-        g = _Grid(x=x, sigma=p.sigma, theta=theta, lc=None if lam_c == 0.0 else np.full(lam.shape, lam_c),
+        g = _Grid(x=p.x, sigma=p.sigma, theta=theta, lc=None if lam_c == 0.0 else np.full(lam.shape, lam_c),
                   k_tip=None, k_root=None)
-        raw = dict(collective=np.array([collective]), lam_c=np.array([lam_c]), grid=g, lam=lam, F=F, phi=phi,
-                   alpha=alpha, mach=mach, cl=cl, cd=cd, dct=dct, dcq=dcq, ct=ct, cq=cq, cpi=cpi, cp0=cp0,
-                   residual=np.array([residual_]), converged=np.array([converged]), iterations=iterations, stalled=stalled,
-                   outside=None)
+        raw = dict(collective=np.array([collective]), lam_c=np.array([lam_c]), grid=g, lam=lam,
+                   F=stations_.tip_loss_factor, phi=phi, alpha=alpha, mach=stations_.mach_number,
+                   cl=stations_.lift_coefficient, cd=stations_.drag_coefficient, dct=dct, dcq=dcq, ct=ct, cq=cq,
+                   cpi=cpi, cp0=cp0, residual=residual_, converged=np.array([converged]), iterations=iterations,
+                   stalled=stations_.stalled, outside=None)
         return _result(s, raw, conditions.air_density, on_failure)
     lam_mom = 0.5 * lam_c + math.sqrt(0.25 * lam_c * lam_c + 0.5 * ct_)  # Eq. (2.3.33) solved for λ
     cp_ideal = ct_ * lam_mom
@@ -859,21 +868,73 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
     x0 = rotor.root_cutout
     inflow = 2.0 * lam_x_ / (1.0 - x0**2)
     values = np.array([collective, lam_c, ct_, cq_, cpi_, cpc, cp0_, cp_ideal, cp_ideal / cq_, kappa, inflow,
-                       ct_ / st.solidity, ct_ * dynamic, cq_ * dynamic * radius, cq_ * power_scale,
-                       cpi_ * power_scale, cpc * power_scale, cp0_ * power_scale, residual_])
-    one = list(values.reshape(-1, 1))  # each a (1,) view
-    stations_ = BemtStations(x=x, weight=p.weight, pitch=theta, local_solidity=p.sigma, inflow_ratio=lam,
-                             inflow_angle=phi, angle_of_attack=alpha, lift_coefficient=cl, drag_coefficient=cd,
-                             tip_loss_factor=F, dct_dx=dct, dcq_dx=dcq, stalled=stalled, mach_number=mach)
-    return BemtResult(
+                       ct_ / p.stations.solidity, ct_ * dynamic, cq_ * dynamic * radius, cq_ * power_scale,
+                       cpi_ * power_scale, cpc * power_scale, cp0_ * power_scale])
+    one = [*values.reshape(18, 1)]  # each a (1,) view
+    result = object.__new__(_PointResult)  # every field but stations and residual, which come on first use
+    result.__dict__.update(
         collective=one[0], climb_inflow_ratio=one[1], thrust_coefficient=one[2], torque_coefficient=one[3],
         power_coefficient=one[3], induced_power_coefficient=one[4], climb_power_coefficient=one[5],
         profile_power_coefficient=one[6], ideal_power_coefficient=one[7], figure_of_merit=one[8],
         induced_power_factor=one[9], inflow_ratio=one[10], ct_over_sigma=one[11], thrust=one[12], torque=one[13],
         power=one[14], induced_power=one[15], climb_power=one[16], profile_power=one[17],
-        converged=np.ones(1, dtype=bool), iterations=iterations, residual=one[18], stations=stations_,
-        solidity=st.solidity, solver="closed_form", tip_loss="prandtl", warnings=(),
+        converged=_ONE_TRUE.copy(), iterations=iterations, solidity=p.stations.solidity, solver="closed_form",
+        tip_loss="prandtl", warnings=(), _loads=loads,
     )
+    return result
+
+
+_ONE_TRUE = np.ones(1, dtype=bool)
+
+
+def _point_stations(p: _PointPath, lam, theta, lam_c: float, tip_speed: float, speed_of_sound, phi, alpha, cd,
+                    dct, dcq, stalled):
+    """The spanwise distributions and the residual of a point of the fast path, as :func:`_solve` computes them
+    (internal)."""
+    m = np.maximum(lam, FLOOR)  # F at the answer, as combined_loss computes it (λ ≥ 0)
+    np.divide(p.neg_k, m, m)
+    np.exp(m, m)
+    F = np.arccos(m, m)
+    F *= 2.0 / np.pi
+    cl = p.lift_slope * alpha  # Eq. (2.1.4)
+    if cd is None:
+        cd = np.full(lam.shape, p.drag[0])  # Eq. (2.1.6) with d1 = d2 = 0
+    lam_i = lam - lam_c if lam_c != 0.0 else lam
+    momentum = np.multiply(F, lam)
+    momentum *= lam_i
+    momentum *= p.x4  # 4Fλ(λ − λ_c)x
+    residual = np.abs(np.subtract(dct, momentum, momentum), momentum).max(axis=1)  # Eq. (2.5.37)
+    if stalled is None:
+        stalled = np.zeros(lam.shape, dtype=bool)
+    mach = None
+    if speed_of_sound is not None:  # as _mach: ΩR√(x² + λ²)/a, which a plain linear airfoil ignores
+        mach = np.multiply(lam, lam)
+        mach += p.x_squared
+        np.sqrt(mach, mach)
+        mach = tip_speed * mach / speed_of_sound
+    stations = BemtStations(x=p.x, weight=p.weight, pitch=theta, local_solidity=p.sigma, inflow_ratio=lam,
+                            inflow_angle=phi, angle_of_attack=alpha, lift_coefficient=cl, drag_coefficient=cd,
+                            tip_loss_factor=F, dct_dx=dct, dcq_dx=dcq, stalled=stalled, mach_number=mach)
+    return stations, residual
+
+
+class _PointResult(BemtResult):
+    """The :class:`BemtResult` of one point of the fast path, whose ``stations`` and ``residual`` are computed when
+    first read (most single-point callers read the totals only); otherwise a BemtResult, and one when pickled or
+    copied (internal)."""
+
+    def __getattr__(self, name):
+        loads = self.__dict__.get("_loads")
+        if loads is None or name not in ("stations", "residual"):
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        stations, residual = _point_stations(*loads)  # two threads may both compute it: the same values
+        object.__setattr__(self, "stations", stations)
+        object.__setattr__(self, "residual", residual)
+        self.__dict__.pop("_loads", None)
+        return stations if name == "stations" else residual
+
+    def __reduce__(self):
+        return BemtResult, tuple(getattr(self, f.name) for f in fields(BemtResult))
 
 
 def _operating_points(first, name, climb_rate, tip_speed):
@@ -976,8 +1037,10 @@ def bemt(
     A single operating point (numbers for ``collective`` and ``climb_rate``) of a plain linear airfoil with Prandtl
     tip loss and no root loss, every station pitched up, takes a path of its own: the same iteration on one row of
     stations in fewer array operations, started from Eq. (2.5.38) plus the hover tip-loss correction interpolated
-    from collectives 0.5° apart (kept with the rotor), so it usually needs 2 steps instead of 4. Its answers agree
-    with the sweep's to rounding (1e-12 relative); its ``iterations`` are its own.
+    from collectives 0.5° apart (kept with the rotor), so it usually needs 2 steps instead of 4. Its totals come from
+    one block of station rows integrated in one product; its ``stations`` and ``residual`` are computed when first
+    read (a pickled or copied result carries them). Its answers agree with the sweep's to rounding (1e-12
+    relative); its ``iterations`` are its own.
     """
     check_failure_mode(on_failure)
     conditions = as_conditions(conditions, air_density, speed_of_sound)

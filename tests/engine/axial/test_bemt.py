@@ -5,6 +5,9 @@ Friedmann, AE 545, restated in docs/physics/axial-flight.md); independent numeri
 or the engine's separately derived uniform-inflow BET.
 """
 
+import copy
+import dataclasses
+import pickle
 from dataclasses import dataclass
 from typing import get_args
 
@@ -15,7 +18,7 @@ from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 from rotor_engine.airfoils.models import LinearAirfoil
-from rotor_engine.axial.bemt import STATION_SPACINGS, TIP_LOSS_MODELS, FailureMode, bemt, bemt_trim
+from rotor_engine.axial.bemt import STATION_SPACINGS, TIP_LOSS_MODELS, BemtResult, FailureMode, bemt, bemt_trim
 from rotor_engine.axial.blade_element import uniform_inflow_bet
 from rotor_engine.errors import ConvergenceError, NoSolutionError, OutsideValidityError, RotorEngineError
 from rotor_engine.rotor import Linear, Rotor, linear_twist, tapered_chord
@@ -283,6 +286,24 @@ def test_a_single_point_answers_as_the_same_point_of_a_sweep(climb_rate, spacing
             got, want = getattr(one.stations, name)[0], getattr(sweep.stations, name)[i]
             np.testing.assert_allclose(got, want, rtol=0.0, atol=1e-12 * np.max(np.abs(want)), err_msg=name)
         assert one.residual[0] < 1e-15 and one.iterations <= 5
+
+
+def test_a_single_points_stations_come_on_first_use_and_travel_whole():
+    # the fast path computes the stations and the residual when first read; a pickled, copied or replaced result
+    # is a plain BemtResult carrying them all
+    rotor = make_rotor(linear_twist(np.radians(-8.0)))
+    one = bemt(rotor, OMEGA, RHO, collective=np.radians(8.0), climb_rate=2.0)
+    again = pickle.loads(pickle.dumps(bemt(rotor, OMEGA, RHO, collective=np.radians(8.0), climb_rate=2.0)))
+    copied = copy.copy(bemt(rotor, OMEGA, RHO, collective=np.radians(8.0), climb_rate=2.0))
+    replaced = dataclasses.replace(bemt(rotor, OMEGA, RHO, collective=np.radians(8.0), climb_rate=2.0), warnings=())
+    assert type(again) is BemtResult and type(copied) is BemtResult
+    for other in (again, copied, replaced):
+        assert other.residual.tolist() == one.residual.tolist()
+        for field in dataclasses.fields(one.stations):
+            np.testing.assert_array_equal(getattr(other.stations, field.name), getattr(one.stations, field.name))
+    assert one.stations is one.stations  # computed once
+    with pytest.raises(AttributeError):
+        one.no_such_field  # noqa: B018
 
 
 # --- Climb, §2.3 ----------------------------------------------------------------------------------------
