@@ -643,6 +643,7 @@ class _PointPath:
     half_sigma_x2: np.ndarray
     half_sigma_x3: np.ndarray
     half_sigma_x2_a: np.ndarray  # σx²a/2: dC_T/dx = (σx²a/2)α
+    sa8_half_pi: np.ndarray  # (π/2)σa/8
     profile: np.ndarray | None  # (σ/2)C_d x³ of a constant C_d (d1 = d2 = 0), else None
     lift_slope: float
     highest_pitch: float  # max(twist − twist(0.75)): θ ≤ θ_0.75 + highest_pitch at every station [rad]
@@ -674,7 +675,7 @@ def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
     row = {name: np.array(value)[None] for name, value in dict(
         x=st.x, x_squared=st.x * st.x, x4=4.0 * st.x, sigma=st.sigma, twist=st.twist, neg_k=-st.k_tip, sa16=st.sa16, sa16_squared=st.sa16_squared,
         sa8=st.sa8, half_sigma_x2=st.half_sigma_x2, half_sigma_x3=st.half_sigma_x3,
-        half_sigma_x2_a=st.half_sigma_x2 * airfoil.lift_curve_slope).items()}
+        half_sigma_x2_a=st.half_sigma_x2 * airfoil.lift_curve_slope, sa8_half_pi=st.sa8 * (0.5 * np.pi)).items()}
     d0, d1, d2 = airfoil.drag_coefficients
     if d1 == 0.0 and d2 == 0.0:
         row["profile"] = st.half_sigma_x3[None] * d0
@@ -720,23 +721,28 @@ def _correction(p: _PointPath, j: int) -> np.ndarray:
 
 def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: float, max_iterations: int,
                  corrected: bool = True):
-    """λ of one point on the fast path: :func:`_solve_closed_form`'s iteration on (1, n) arrays, in as few array
-    operations as the checks of :func:`_point_path` allow (|λ| = λ, max(θx, 0) = θx, C > 0), which changes
-    roundings only. Returns λ, θ, converged, iterations (internal).
+    """λ of one point on the fast path: the root of the annulus balance (2.5.37) that :func:`_solve_closed_form`
+    finds, by the same safeguarded Newton iteration (rtsafe) from the same bracket, on (1, n) arrays and in as few
+    array operations as the checks of :func:`_point_path` allow (|λ| = λ, θx > 0, C > 0). Returns λ, θ, converged,
+    iterations (internal).
 
-    With A = arccos(e^{−f}), F = (2/π)A and √(1 − e^{−2f}) = sin A, so the gap λ − G(F(λ)) and its slope are::
+    The residual is the balance itself rather than the fixed-point gap λ − G(F(λ)): with A = arccos(e^{−f}),
+    F = (2/π)A, sin A = √(1 − e^{−2f}) and B = σaθx/8, the balance (σa/8)(θx − λ) = Fλ(λ − λ_c) times π/2 reads::
 
-        C = σa/16 − (λ_c/π)A,  S = √(C² + (2/π)A B),  G = B/(S + C),
-        d/dλ [λ − G] = 1 + G(G − λ_c) e^{−f}(−f) / (π S λ sin A)
+        H = λ (A(λ − λ_c) + (π/2)σa/8) − (π/2)B,
+        H' = A'λ(λ − λ_c) + A(2λ − λ_c) + (π/2)σa/8,  A'λ = e^{−f}(−f)/sin A  (§2.4)
 
-    (−f = neg_k/λ; G' = −G(G − λ_c)/(2S) from Eq. 2.5.38, F' = −(2/π)e^{−f} f/(λ sin A) from §2.4).
+    H < 0 below the root, and H' > 0 in the bracket (|A'|λ ≤ A/2, so H' ≥ A(3λ − λ_c)/2 + (π/2)σa/8 where
+    λ ≥ λ_c, and each term is positive where λ < λ_c ≤ σa/16): 16 array operations a step in climb and 14 in hover
+    instead of 25 and 20. H is quadratic in λ where the gap is nearly linear, so a point now and then takes one step
+    more; the root, and so every answer, is the same to rounding.
     """
     work = _workspace(p.x.shape)
     theta = collective + p.twist
     theta -= p.twist_reference  # θ(x) = θ_0.75 + twist(x) − twist(0.75)
     thx = np.multiply(theta, p.x)
     b = np.multiply(p.sa8, thx)  # B = σaθx/8, θx > 0
-    b_pi = np.multiply(b, 2.0 / np.pi)
+    b_half_pi = np.multiply(b, 0.5 * np.pi)
     climb = lam_c != 0.0
     # the start: F = 1, the notes' Eq. (2.5.38)
     if climb:
@@ -749,11 +755,11 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
     lam += c0
     np.divide(b, lam, lam)
     if corrected:  # ... plus the hover tip-loss correction interpolated between the kept collectives around it
-        t = collective / CORRECTION_STEP
-        j = math.floor(t)
+        cell = collective / CORRECTION_STEP
+        j = math.floor(cell)
         below, above = _correction(p, j), _correction(p, j + 1)
         step = np.subtract(above, below)
-        step *= t - j
+        step *= cell - j
         step += below
         lam += step
     if climb:
@@ -762,41 +768,33 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
     else:
         lower, upper = np.zeros(thx.shape), thx.copy()
     np.minimum(lam, upper, out=lam)  # rtsafe starts inside the bracket
-    sa16, sa16_squared, neg_k, lc_pi = p.sa16, p.sa16_squared, p.neg_k, -lam_c / np.pi
+    neg_k, sa8_half_pi = p.neg_k, p.sa8_half_pi
     m, q, e, angle, sine = work["m"], work["q"], work["e"], work["A"], work["sinA"]
-    cw, c2w, sw, fixed, slope, gap_out, v = (work["c"], work["c2"], work["s"], work["fixed"], work["slope"],
-                                            work["gap"], work["v"])
+    t, u, v, w, y, balance, slope = (work["t"], work["u"], work["v"], work["w"], work["y"], work["balance"],
+                                     work["slope"])
 
-    def gap(lam):  # λ − G(F(λ)) and its slope floored at 0.1, as _solve_closed_form's gap
+    def gap(lam):  # (π/2)(Fλ(λ − λ_c) + σaλ/8 − B), the annulus balance (2.5.37) over σx/2, and its slope
         np.maximum(lam, FLOOR, out=m)  # |λ| floored, λ ≥ 0 in the bracket
         np.divide(neg_k, m, q)  # −f
         np.exp(q, e)
         np.arccos(e, angle)  # F = (2/π)A, §2.4
+        np.sin(angle, sine)
+        np.multiply(e, q, t)
         if climb:
-            c = np.multiply(angle, lc_pi, cw)
-            np.add(c, sa16, c)
-            c_squared = np.multiply(c, c, c2w)
+            lam_i = np.subtract(lam, lam_c, w)
+            np.multiply(t, lam_i, t)
         else:
-            c, c_squared = sa16, sa16_squared
-        s = np.multiply(angle, b_pi, sw)
-        np.add(s, c_squared, s)
-        np.sqrt(s, s)
-        np.add(s, c, fixed)
-        np.divide(b, fixed, fixed)  # G, Eq. (2.5.38), C > 0
-        if climb:
-            np.subtract(fixed, lam_c, slope)
-            np.multiply(slope, fixed, slope)
-        else:
-            np.multiply(fixed, fixed, slope)
-        np.multiply(slope, e, slope)
-        np.multiply(slope, q, slope)
-        np.multiply(s, m, v)
-        np.multiply(v, np.sin(angle, sine), v)
-        np.divide(slope, v, slope)
-        np.multiply(slope, 1.0 / np.pi, slope)
-        np.add(slope, 1.0, slope)
-        np.maximum(slope, 0.1, out=slope)
-        return np.subtract(lam, fixed, gap_out), slope
+            lam_i = lam
+            np.multiply(t, lam, t)
+        np.divide(t, sine, t)  # A'λ(λ − λ_c), A' = e^{−f}(−f)/(λ sin A)
+        np.multiply(angle, lam, u)
+        a_lam_i = u if not climb else np.multiply(angle, lam_i, y)
+        np.add(a_lam_i, sa8_half_pi, v)  # A(λ − λ_c) + (π/2)σa/8
+        np.multiply(v, lam, balance)
+        np.subtract(balance, b_half_pi, balance)
+        np.add(t, u, slope)
+        np.add(slope, v, slope)  # A'λ(λ − λ_c) + A(2λ − λ_c) + (π/2)σa/8 > 0
+        return balance, slope
 
     root = rtsafe(gap, lam, lower, upper, xtol=tolerance, max_iterations=max_iterations, together=1)
     return root.x, theta, bool(root.converged[0, 0]), root.iterations

@@ -244,7 +244,9 @@ def rtsafe(fdf: Callable, x, lower, upper, *, xtol: float, max_iterations: int,
     narrows the bracket; a Newton step that leaves it, or that is not shorter than half the step two
     iterations back, is replaced by the bracket's midpoint. An element has converged when its step is no
     longer than ``xtol`` (the longest step of its group with ``together``). ``lower`` and ``upper`` are
-    overwritten. The answer is the last step's end; ``f_x`` is not evaluated (None).
+    overwritten. The answer is the last step's end; ``f_x`` is not evaluated (None). A Newton step no longer than
+    ``xtol`` is always taken: an element that has converged keeps stepping until its group has, and its
+    rounding-level steps need not halve (bisecting would throw it back to the middle of its bracket).
     """
     x = np.array(x, dtype=float)
     if x.size <= SMALL and _group_shape(x.shape, together) in ((), (1,) * x.ndim):
@@ -263,6 +265,7 @@ def rtsafe(fdf: Callable, x, lower, upper, *, xtol: float, max_iterations: int,
         new = np.subtract(x, gap, spare)
         np.abs(gap, gap)
         older *= 0.5
+        np.maximum(older, xtol, out=older)  # a step within the tolerance is always taken
         np.less(new, lower, leaves)
         leaves |= np.greater(new, upper, below)
         leaves |= np.greater(gap, older, below)
@@ -299,27 +302,39 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
     """:func:`rtsafe` for a small array that converges as one group (a single operating point's stations).
 
     The same method with fewer array operations, which for a few dozen elements cost more than their arithmetic:
-    no per-element convergence flags, and the step that the convergence test measures is the Newton step |g/g'|
-    itself where no element bisected (|x_new − x| otherwise), so a step is taken and measured once.
+    no per-element convergence flags; the bracket's ends kept as one (2, …) array narrowed by one masked copy; the
+    step that the convergence test measures is the Newton step |g/g'| itself where no element bisected
+    (|x_new − x| otherwise); the two reasons to bisect tested in one comparison, the step leaving the bracket as
+    (lower − x_new)(upper − x_new) > 0 (Numerical Recipes' product test).
     """
+    shape = x.shape
+    ends = np.empty((2, *shape))  # lower, upper
+    ends[0], ends[1] = lower, upper
+    sides = np.empty((2, *shape), dtype=bool)
+    below, above = sides[0], sides[1]
+    offsets, tests = np.empty((2, *shape)), np.empty((2, *shape))
+    flags = np.empty((2, *shape), dtype=bool)
     spare, fresh = np.empty_like(x), np.empty_like(x)
-    below, above, leaves = np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool)
     older = upper - lower  # |step| two iterations back, the bracket width to start
     old = older.copy()
     done = False
     iterations = 0
     for iterations in range(1, max_iterations + 1):
         gap, slope = fdf(x)
-        _narrow(gap, x, lower, upper, below, above)
+        np.signbit(gap, below)  # lower moves to x where g(x) < 0, upper elsewhere
+        np.logical_not(below, above)
+        np.copyto(ends, x, where=sides)
         gap /= slope  # Newton step ...
         new = np.subtract(x, gap, spare)
         step = np.abs(gap, fresh)
         older *= 0.5
-        np.greater(step, older, leaves)
-        leaves |= np.less(new, lower, below)
-        leaves |= np.greater(new, upper, below)
-        if np.count_nonzero(leaves):  # ... or bisection where it leaves the bracket or does not halve in two steps
-            middle = np.add(lower, upper)
+        np.maximum(older, xtol, out=older)
+        np.subtract(step, older, tests[0])  # > 0: does not halve in two steps (and is above xtol)
+        np.subtract(ends, new, offsets)
+        np.multiply(offsets[0], offsets[1], tests[1])  # > 0: leaves the bracket
+        if np.count_nonzero(np.greater(tests, 0.0, flags)):  # ... or bisection there
+            leaves = np.logical_or(flags[0], flags[1])
+            middle = np.add(ends[0], ends[1])
             middle *= 0.5
             np.copyto(new, middle, where=leaves)
             np.abs(np.subtract(new, x, step), step)
@@ -328,5 +343,6 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
         if np.count_nonzero(np.less_equal(step, xtol, below)) == step.size:  # every step within it (NaN is not)
             done = True
             break
+    lower[...], upper[...] = ends[0], ends[1]
     return RootResult(x=x, f_x=None, residual=None, bracket=(lower, upper),
                       converged=np.full(x.shape, done), iterations=iterations)
