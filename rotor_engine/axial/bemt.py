@@ -647,7 +647,9 @@ class _PointPath:
     profile: np.ndarray | None  # (σ/2)C_d x³ of a constant C_d (d1 = d2 = 0), else None
     lift_slope: float
     highest_pitch: float  # max(twist − twist(0.75)): θ ≤ θ_0.75 + highest_pitch at every station [rad]
-    corrections: dict  # integer j → the hover tip-loss correction at collective j·CORRECTION_STEP, see _correction
+    corrections: dict  # (j, i) → the start's correction at θ_j and λ_c,i, see _correction
+    cells: dict  # (j, i or None) → the corrections at a cell's corners, see _start_cell
+    zeros: np.ndarray  # (1, n), read-only: the lower end of the bracket in hover
     least_collective: float  # above it θ(x)x > 0 at every station [rad]
     least_sa16: float  # min σa/16: C ≥ σa/32 > 0 at every F in [0, 1] while λ_c is below it [-]
     stall: float | None
@@ -657,12 +659,18 @@ class _PointPath:
 #: Margin [rad] by which a collective must clear :attr:`_PointPath.least_collective` for the fast path.
 _PITCH_MARGIN = 1e-9
 #: Most stations of the single-point path (where numpy's per-call cost, not the arithmetic, is the time); with
-#: :data:`KEPT_CORRECTIONS` it bounds the corrections kept per rotor and options to 128 × 500 floats (512 KB).
+#: :data:`KEPT_CORRECTIONS` and :data:`KEPT_CELLS` it bounds what is kept per rotor and options (1.5 MB).
 POINT_STATIONS = 500
 #: Spacing [rad] of the collectives at which the single-point start's tip-loss correction is kept (0.5°).
 CORRECTION_STEP = float(np.radians(0.5))
+#: Spacing of the climb inflow ratios λ_c at which the single-point start's correction is kept [-] (0.5 m/s at a
+#: tip speed of 200 m/s).
+CLIMB_CORRECTION_STEP = 0.0025
 #: Corrections kept per rotor and options (each n floats); one outside them is computed and not kept.
 KEPT_CORRECTIONS = 128
+#: Cells of corrections kept per rotor and options (each 2n or 4n floats): with KEPT_CORRECTIONS, at most
+#: 128 n + 64 × 4n floats, 1.5 MB at 500 stations and 150 KB at 50.
+KEPT_CELLS = 64
 
 
 def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
@@ -684,7 +692,10 @@ def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
     row.setdefault("profile", None)
     least = float(np.max(float(st.twist_reference) - st.twist))
     weight = st.weight[None]
-    return _PointPath(stations=st, weight=weight, twist_reference=float(st.twist_reference), corrections={},
+    zeros = np.zeros((1, st.x.size))
+    zeros.flags.writeable = False
+    return _PointPath(stations=st, weight=weight, twist_reference=float(st.twist_reference), corrections={}, cells={},
+                      zeros=zeros,
                       least_collective=least + _PITCH_MARGIN, lift_slope=float(airfoil.lift_curve_slope),
                       highest_pitch=float(np.max(st.twist - float(st.twist_reference))), least_sa16=float(np.min(st.sa16)),
                       stall=getattr(airfoil, "stall_angle", None), drag=tuple(airfoil.drag_coefficients), **row)
@@ -698,25 +709,40 @@ def _cached_point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | Non
     return None if path is _NO_PATH else path
 
 
-def _correction(p: _PointPath, j: int) -> np.ndarray:
-    """δ_j = λ − λ_F=1 in hover at the collective θ_j = j·CORRECTION_STEP, (1, n): what Prandtl's F adds to the
-    closed form (2.5.38) with F = 1, solved by this path itself from the F = 1 start to 1e-12 (zero where θ_j
-    pitches a station down or the solve does not converge). Kept with the rotor's fast-path constants; it depends on
-    the rotor, the options and j only (internal)."""
-    row = p.corrections.get(j)
+def _correction(p: _PointPath, j: int, i: int = 0) -> np.ndarray:
+    """δ_ji = λ − λ_F=1 at the collective θ_j = j·CORRECTION_STEP and the climb inflow ratio λ_c,i =
+    i·CLIMB_CORRECTION_STEP, (1, n): what Prandtl's F adds to the closed form (2.5.38) with F = 1, solved by this
+    path itself from the F = 1 start to 1e-12 (zero where θ_j pitches a station down, λ_c,i is beyond the path's
+    range or the solve does not converge). Kept with the rotor's fast-path constants; it depends on the rotor, the
+    options, j and i only (internal)."""
+    row = p.corrections.get((j, i))
     if row is not None:
         return row
-    collective = j * CORRECTION_STEP
+    collective, lam_c = j * CORRECTION_STEP, i * CLIMB_CORRECTION_STEP
     row = np.zeros(p.x.shape)
-    if collective > p.least_collective:
-        lam, theta, converged, _ = _solve_point(p, collective, 0.0, 1e-12, 100, corrected=False)
+    if collective > p.least_collective and lam_c <= p.least_sa16:
+        lam, theta, converged, _ = _solve_point(p, collective, lam_c, 1e-12, 100, corrected=False)
         if converged:
             b = p.sa8 * (theta * p.x)
-            np.subtract(lam, b / (np.sqrt(b + p.sa16_squared) + p.sa16), row)
+            c0 = lam_c * -0.5 + p.sa16 if i else p.sa16
+            np.subtract(lam, b / (np.sqrt(b + c0 * c0) + c0), row)
     row.flags.writeable = False
     if len(p.corrections) < KEPT_CORRECTIONS:
-        p.corrections[j] = row
+        p.corrections[(j, i)] = row
     return row
+
+
+def _start_cell(p: _PointPath, j: int, i: int | None) -> np.ndarray:
+    """The corrections at the corners of the cell [θ_j, θ_j+1] (× [λ_c,i, λ_c,i+1] in climb; i None in hover) as
+    one (2, n) or (4, n) array, so that the start interpolates them in one product; kept like them (internal)."""
+    cell = p.cells.get((j, i))
+    if cell is None:
+        corners = ((j, 0), (j + 1, 0)) if i is None else ((j, i), (j + 1, i), (j, i + 1), (j + 1, i + 1))
+        cell = np.concatenate([_correction(p, *corner) for corner in corners])
+        cell.flags.writeable = False
+        if len(p.cells) < KEPT_CELLS:
+            p.cells[(j, i)] = cell
+    return cell
 
 
 def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: float, max_iterations: int,
@@ -742,7 +768,7 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
     theta -= p.twist_reference  # θ(x) = θ_0.75 + twist(x) − twist(0.75)
     thx = np.multiply(theta, p.x)
     b = np.multiply(p.sa8, thx)  # B = σaθx/8, θx > 0
-    b_half_pi = np.multiply(b, 0.5 * np.pi)
+    b_half_pi = np.multiply(p.sa8_half_pi, thx)
     climb = lam_c != 0.0
     # the start: F = 1, the notes' Eq. (2.5.38)
     if climb:
@@ -754,19 +780,23 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
     np.sqrt(lam, lam)
     lam += c0
     np.divide(b, lam, lam)
-    if corrected:  # ... plus the hover tip-loss correction interpolated between the kept collectives around it
-        cell = collective / CORRECTION_STEP
-        j = math.floor(cell)
-        below, above = _correction(p, j), _correction(p, j + 1)
-        step = np.subtract(above, below)
-        step *= cell - j
-        step += below
-        lam += step
+    if corrected:  # ... plus the tip-loss correction interpolated between the kept ones around it, in one product
+        across = collective / CORRECTION_STEP
+        j = math.floor(across)
+        f = across - j
+        if climb:
+            up = lam_c / CLIMB_CORRECTION_STEP
+            i = math.floor(up)
+            g = up - i
+            weights = ((1.0 - f) * (1.0 - g), f * (1.0 - g), (1.0 - f) * g, f * g)  # bilinear
+            lam += np.dot(weights, _start_cell(p, j, i))
+        else:
+            lam += np.dot((1.0 - f, f), _start_cell(p, j, None))
     if climb:
         lower, upper = np.minimum(thx, lam_c), np.maximum(thx, lam_c)
         np.maximum(lam, lower, out=lam)
     else:
-        lower, upper = np.zeros(thx.shape), thx.copy()
+        lower, upper = p.zeros, thx  # rtsafe's one-group path leaves them as they are
     np.minimum(lam, upper, out=lam)  # rtsafe starts inside the bracket
     neg_k, sa8_half_pi = p.neg_k, p.sa8_half_pi
     m, q, e, angle, sine = work["m"], work["q"], work["e"], work["A"], work["sinA"]
@@ -1033,9 +1063,10 @@ def bemt(
     lift curve. Totals are midpoint-rule integrals over [x0, 1]; C_P = C_Pi + C_Pc + C_P0 exactly.
 
     A single operating point (numbers for ``collective`` and ``climb_rate``) of a plain linear airfoil with Prandtl
-    tip loss and no root loss, every station pitched up, takes a path of its own: the same iteration on one row of
-    stations in fewer array operations, started from Eq. (2.5.38) plus the hover tip-loss correction interpolated
-    from collectives 0.5° apart (kept with the rotor), so it usually needs 2 steps instead of 4. Its totals come from
+    tip loss and no root loss, every station pitched up, takes a path of its own: rtsafe on the annulus balance
+    itself, one row of stations in few array operations, started from Eq. (2.5.38) plus the tip-loss correction
+    interpolated from collectives 0.5° apart (and, in climb, bilinearly from climb inflow ratios 0.0025 apart; kept
+    with the rotor), so it usually needs 2 steps instead of 4 (3 at some points). Its totals come from
     one block of station rows integrated in one product; its ``stations`` and ``residual`` are computed when first
     read (a pickled or copied result carries them). Its answers agree with the sweep's to rounding (1e-12
     relative); its ``iterations`` are its own.

@@ -13,6 +13,7 @@ how long its group iterates.
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
@@ -243,13 +244,14 @@ def rtsafe(fdf: Callable, x, lower, upper, *, xtol: float, max_iterations: int,
     fdf(x) returns (g(x), g'(x)) with g < 0 below the root (its arrays may be overwritten). Every evaluation
     narrows the bracket; a Newton step that leaves it, or that is not shorter than half the step two
     iterations back, is replaced by the bracket's midpoint. An element has converged when its step is no
-    longer than ``xtol`` (the longest step of its group with ``together``). ``lower`` and ``upper`` are
+    longer than ``xtol`` (the longest step of its group with ``together``). ``lower`` and ``upper`` may be
     overwritten. The answer is the last step's end; ``f_x`` is not evaluated (None). A Newton step no longer than
     ``xtol`` is always taken: an element that has converged keeps stepping until its group has, and its
     rounding-level steps need not halve (bisecting would throw it back to the middle of its bracket).
     """
     x = np.array(x, dtype=float)
-    if x.size <= SMALL and _group_shape(x.shape, together) in ((), (1,) * x.ndim):
+    if x.size <= SMALL and (together == "all" or x.size == 1
+                            or (together is not None and x.shape[together % x.ndim] == x.size)):  # one group
         return _rtsafe_one_group(fdf, x, lower, upper, xtol, max_iterations)
     spare, middle = np.empty_like(x), np.empty_like(x)
     below, above, leaves = np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool)
@@ -308,15 +310,13 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
     (lower − x_new)(upper − x_new) > 0 (Numerical Recipes' product test).
     """
     shape = x.shape
-    ends = np.empty((2, *shape))  # lower, upper
+    ends = np.empty((2, *shape))  # lower, upper: returned as the bracket
     ends[0], ends[1] = lower, upper
-    sides = np.empty((2, *shape), dtype=bool)
-    below, above = sides[0], sides[1]
-    offsets, tests = np.empty((2, *shape)), np.empty((2, *shape))
-    flags = np.empty((2, *shape), dtype=bool)
-    spare, fresh = np.empty_like(x), np.empty_like(x)
-    older = upper - lower  # |step| two iterations back, the bracket width to start
-    old = older.copy()
+    scratch = _scratch(shape)
+    below, above, sides, offsets, lows, highs, tests, firsts, seconds, flags, fresh, old, older = scratch
+    np.subtract(upper, lower, older)  # |step| two iterations back, the bracket width to start
+    np.copyto(old, older)
+    spare = np.empty_like(x)
     done = False
     iterations = 0
     for iterations in range(1, max_iterations + 1):
@@ -329,9 +329,9 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
         step = np.abs(gap, fresh)
         older *= 0.5
         np.maximum(older, xtol, out=older)
-        np.subtract(step, older, tests[0])  # > 0: does not halve in two steps (and is above xtol)
+        np.subtract(step, older, firsts)  # > 0: does not halve in two steps (and is above xtol)
         np.subtract(ends, new, offsets)
-        np.multiply(offsets[0], offsets[1], tests[1])  # > 0: leaves the bracket
+        np.multiply(lows, highs, seconds)  # > 0: leaves the bracket
         if np.count_nonzero(np.greater(tests, 0.0, flags)):  # ... or bisection there
             leaves = np.logical_or(flags[0], flags[1])
             middle = np.add(ends[0], ends[1])
@@ -343,6 +343,32 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
         if np.count_nonzero(np.less_equal(step, xtol, below)) == step.size:  # every step within it (NaN is not)
             done = True
             break
-    lower[...], upper[...] = ends[0], ends[1]
-    return RootResult(x=x, f_x=None, residual=None, bracket=(lower, upper),
-                      converged=np.full(x.shape, done), iterations=iterations)
+    _give_back(shape, scratch)
+    converged = np.empty(shape, dtype=bool)
+    converged.fill(done)
+    return RootResult(x=x, f_x=None, residual=None, bracket=(ends[0], ends[1]), converged=converged,
+                      iterations=iterations)
+
+
+_SCRATCH = threading.local()
+
+
+def _scratch(shape) -> tuple:
+    """This thread's scratch arrays of :func:`_rtsafe_one_group` for ``shape`` (none of them is returned), with the
+    views it reads: below, above, sides, offsets, lows, highs, tests, firsts, seconds, flags, and three step
+    buffers (internal)."""
+    kept = getattr(_SCRATCH, "by_shape", None)
+    if kept is None:
+        kept = _SCRATCH.by_shape = {}
+    arrays = kept.pop(shape, None)  # lent out: an fdf that itself calls rtsafe gets arrays of its own
+    if arrays is None:
+        sides, offsets, tests = np.empty((2, *shape), dtype=bool), np.empty((2, *shape)), np.empty((2, *shape))
+        arrays = (sides[0], sides[1], sides, offsets, offsets[0], offsets[1], tests, tests[0], tests[1],
+                  np.empty((2, *shape), dtype=bool), np.empty(shape), np.empty(shape), np.empty(shape))
+    return arrays
+
+
+def _give_back(shape, arrays) -> None:
+    kept = _SCRATCH.by_shape
+    if len(kept) < 16:
+        kept[shape] = arrays

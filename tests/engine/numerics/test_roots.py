@@ -162,3 +162,48 @@ def test_rtsafe_one_small_group_takes_the_same_steps_as_the_general_loop():
     capped = rtsafe(cube, np.full((1, 40), 2.0), np.zeros((1, 40)), np.full((1, 40), 5.0), xtol=1e-13,
                     max_iterations=2, together=1)
     assert capped.iterations == 2 and not capped.converged.any()
+
+
+def test_rtsafe_one_group_lends_its_scratch_arrays_to_a_nested_call():
+    # Source: numpy's cube root. An fdf that itself calls rtsafe on the same shape (the small path keeps scratch
+    # arrays per thread) must not disturb the outer solve.
+    targets = np.linspace(0.5, 60.0, 40)
+
+    def inner_cube(x):
+        return x**3 - targets, 3.0 * x * x
+
+    def outer(x):
+        inner = rtsafe(inner_cube, np.full((1, 40), 2.0), np.zeros((1, 40)), np.full((1, 40), 5.0), xtol=1e-14,
+                       max_iterations=100, together=1)
+        return x - inner.x, np.ones_like(x)  # root: x = ∛targets
+
+    root = rtsafe(outer, np.full((1, 40), 1.0), np.zeros((1, 40)), np.full((1, 40), 5.0), xtol=1e-14,
+                  max_iterations=100, together=1)
+    assert root.converged.all()
+    np.testing.assert_allclose(root.x[0], np.cbrt(targets), rtol=0.0, atol=1e-13)
+
+
+def test_rtsafe_keeps_a_converged_elements_rounding_level_steps():
+    # Source: closed forms, roots at x = 1. One element, g = (x − 1)³ + (x − 1), starts on its root and then sees
+    # rounding-level residuals that do not shrink (as a converged station does while its point iterates on); the
+    # other, arctan(x − 1), starts far away. Steps within xtol are taken, so the group needs no more steps than the
+    # far element alone (the converged one was bisected back into its bracket before: 10 steps instead of 5).
+    def far(x):
+        return np.arctan(x - 1.0), 1.0 / (1.0 + (x - 1.0) ** 2)
+
+    for rows in (1, 2):  # the one-group path and the general loop
+        calls = []
+
+        def fdf(x):
+            calls.append(1)
+            noise = 1e-16 * 4.0 ** len(calls)  # growing, but far below xtol for the steps this needs
+            d = x[:, :1] - 1.0
+            g, s = far(x[:, 1:])
+            return np.hstack([d**3 + d + noise, g]), np.hstack([3.0 * d * d + 1.0, s])
+
+        root = rtsafe(fdf, np.tile([[1.0, 2.5]], (rows, 1)), np.full((rows, 2), -3.0), np.full((rows, 2), 5.0),
+                      xtol=1e-9, max_iterations=100, together=1)
+        alone = rtsafe(far, np.full((rows, 1), 2.5), np.full((rows, 1), -3.0), np.full((rows, 1), 5.0), xtol=1e-9,
+                       max_iterations=100, together=1)
+        assert root.converged.all() and root.iterations == alone.iterations
+        np.testing.assert_allclose(root.x, 1.0, rtol=0.0, atol=1e-9)
