@@ -650,6 +650,7 @@ class _PointPath:
     corrections: dict  # (j, i) → the start's correction at θ_j and λ_c,i, see _correction
     cells: dict  # (j, i or None) → the corrections at a cell's corners, see _start_cell
     zeros: np.ndarray  # (1, n), read-only: the lower end of the bracket in hover
+    floor: np.ndarray  # (1, n) of FLOOR, read-only
     least_collective: float  # above it θ(x)x > 0 at every station [rad]
     least_sa16: float  # min σa/16: C ≥ σa/32 > 0 at every F in [0, 1] while λ_c is below it [-]
     stall: float | None
@@ -692,10 +693,10 @@ def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
     row.setdefault("profile", None)
     least = float(np.max(float(st.twist_reference) - st.twist))
     weight = st.weight[None]
-    zeros = np.zeros((1, st.x.size))
-    zeros.flags.writeable = False
+    zeros, floor = np.zeros((1, st.x.size)), np.full((1, st.x.size), FLOOR)
+    zeros.flags.writeable = floor.flags.writeable = False
     return _PointPath(stations=st, weight=weight, twist_reference=float(st.twist_reference), corrections={}, cells={},
-                      zeros=zeros,
+                      zeros=zeros, floor=floor,
                       least_collective=least + _PITCH_MARGIN, lift_slope=float(airfoil.lift_curve_slope),
                       highest_pitch=float(np.max(st.twist - float(st.twist_reference))), least_sa16=float(np.min(st.sa16)),
                       stall=getattr(airfoil, "stall_angle", None), drag=tuple(airfoil.drag_coefficients), **row)
@@ -759,7 +760,7 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
         H' = A'λ(λ − λ_c) + A(2λ − λ_c) + (π/2)σa/8,  A'λ = e^{−f}(−f)/sin A  (§2.4)
 
     H < 0 below the root, and H' > 0 in the bracket (|A'|λ ≤ A/2, so H' ≥ A(3λ − λ_c)/2 + (π/2)σa/8 where
-    λ ≥ λ_c, and each term is positive where λ < λ_c ≤ σa/16): 16 array operations a step in climb and 14 in hover
+    λ ≥ λ_c, and each term is positive where λ < λ_c ≤ σa/16): 16 array operations a step in climb and 13 in hover
     instead of 25 and 20. H is quadratic in λ where the gap is nearly linear, so a point now and then takes one step
     more; the root, and so every answer, is the same to rounding.
     """
@@ -798,24 +799,24 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
     else:
         lower, upper = p.zeros, thx  # rtsafe's one-group path leaves them as they are
     np.minimum(lam, upper, out=lam)  # rtsafe starts inside the bracket
-    neg_k, sa8_half_pi = p.neg_k, p.sa8_half_pi
+    neg_k, sa8_half_pi, floor = p.neg_k, p.sa8_half_pi, p.floor
     m, q, e, angle, sine = work["m"], work["q"], work["e"], work["A"], work["sinA"]
     t, u, v, w, y, balance, slope = (work["t"], work["u"], work["v"], work["w"], work["y"], work["balance"],
                                      work["slope"])
 
     def gap(lam):  # (π/2)(Fλ(λ − λ_c) + σaλ/8 − B), the annulus balance (2.5.37) over σx/2, and its slope
-        np.maximum(lam, FLOOR, out=m)  # |λ| floored, λ ≥ 0 in the bracket
+        np.maximum(lam, floor, out=m)  # |λ| floored, λ ≥ 0 in the bracket
         np.divide(neg_k, m, q)  # −f
         np.exp(q, e)
         np.arccos(e, angle)  # F = (2/π)A, §2.4
         np.sin(angle, sine)
-        np.multiply(e, q, t)
         if climb:
+            np.multiply(e, q, t)
             lam_i = np.subtract(lam, lam_c, w)
             np.multiply(t, lam_i, t)
-        else:
+        else:  # e^{−f}(−f)λ = e^{−f} neg_k (λ above the floor; the slope only, otherwise)
             lam_i = lam
-            np.multiply(t, lam, t)
+            np.multiply(e, neg_k, t)
         np.divide(t, sine, t)  # A'λ(λ − λ_c), A' = e^{−f}(−f)/(λ sin A)
         np.multiply(angle, lam, u)
         a_lam_i = u if not climb else np.multiply(angle, lam_i, y)

@@ -313,7 +313,8 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
     ends = np.empty((2, *shape))  # lower, upper: returned as the bracket
     ends[0], ends[1] = lower, upper
     scratch = _scratch(shape)
-    below, above, sides, offsets, lows, highs, tests, firsts, seconds, flags, fresh, old, older = scratch
+    below, above, sides, offsets, lows, highs, tests, firsts, seconds, flags, fresh, old, older, half, zeros, tol = scratch
+    tol.fill(xtol)  # constants as arrays: a ufunc converts a Python float on every call
     np.subtract(upper, lower, older)  # |step| two iterations back, the bracket width to start
     np.copyto(old, older)
     spare = np.empty_like(x)
@@ -327,12 +328,12 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
         gap /= slope  # Newton step ...
         new = np.subtract(x, gap, spare)
         step = np.abs(gap, fresh)
-        older *= 0.5
-        np.maximum(older, xtol, out=older)
+        older *= half
+        np.maximum(older, tol, out=older)
         np.subtract(step, older, firsts)  # > 0: does not halve in two steps (and is above xtol)
         np.subtract(ends, new, offsets)
         np.multiply(lows, highs, seconds)  # > 0: leaves the bracket
-        if np.count_nonzero(np.greater(tests, 0.0, flags)):  # ... or bisection there
+        if np.count_nonzero(np.greater(tests, zeros, flags)):  # ... or bisection there
             leaves = np.logical_or(flags[0], flags[1])
             middle = np.add(ends[0], ends[1])
             middle *= 0.5
@@ -340,7 +341,7 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
             np.abs(np.subtract(new, x, step), step)
         old, older, fresh = step, old, older
         x, spare = new, x
-        if np.count_nonzero(np.less_equal(step, xtol, below)) == step.size:  # every step within it (NaN is not)
+        if np.count_nonzero(np.less_equal(step, tol, below)) == step.size:  # every step within it (NaN is not)
             done = True
             break
     _give_back(shape, scratch)
@@ -355,8 +356,8 @@ _SCRATCH = threading.local()
 
 def _scratch(shape) -> tuple:
     """This thread's scratch arrays of :func:`_rtsafe_one_group` for ``shape`` (none of them is returned), with the
-    views it reads: below, above, sides, offsets, lows, highs, tests, firsts, seconds, flags, and three step
-    buffers (internal)."""
+    views it reads: below, above, sides, offsets, lows, highs, tests, firsts, seconds, flags, three step buffers,
+    and rows of 0.5, of 0.0 (2, …) and for xtol (internal)."""
     kept = getattr(_SCRATCH, "by_shape", None)
     if kept is None:
         kept = _SCRATCH.by_shape = {}
@@ -364,7 +365,8 @@ def _scratch(shape) -> tuple:
     if arrays is None:
         sides, offsets, tests = np.empty((2, *shape), dtype=bool), np.empty((2, *shape)), np.empty((2, *shape))
         arrays = (sides[0], sides[1], sides, offsets, offsets[0], offsets[1], tests, tests[0], tests[1],
-                  np.empty((2, *shape), dtype=bool), np.empty(shape), np.empty(shape), np.empty(shape))
+                  np.empty((2, *shape), dtype=bool), np.empty(shape), np.empty(shape), np.empty(shape),
+                  np.full(shape, 0.5), np.zeros((2, *shape)), np.empty(shape))
     return arrays
 
 
