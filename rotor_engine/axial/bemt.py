@@ -649,15 +649,15 @@ class _PointPath:
     highest_pitch: float  # max(twist − twist(0.75)): θ ≤ θ_0.75 + highest_pitch at every station [rad]
     corrections: dict  # (j, i) → the start's correction at θ_j and λ_c,i, see _correction
     cells: dict  # (j, i or None) → the corrections at a cell's corners, see _start_cell
-    zeros: np.ndarray  # (1, n), read-only: the lower end of the bracket in hover
-    floor: np.ndarray  # (1, n) of FLOOR, read-only
-    least_collective: float  # above it θ(x)x > 0 at every station [rad]
+    floor: np.ndarray  # (1, n) of FLOOR, read-only: the lower end of the bracket in hover
+    least_collective: float  # above it θ(x)x > 1e-9 at every station [rad]
     least_sa16: float  # min σa/16: C ≥ σa/32 > 0 at every F in [0, 1] while λ_c is below it [-]
     stall: float | None
     drag: tuple
 
 
-#: Margin [rad] by which a collective must clear :attr:`_PointPath.least_collective` for the fast path.
+#: Margin [rad] by which a collective must clear the least one that pitches every station up, for the fast path
+#: (divided by the innermost station's x, so that θx > 1e-9 at every station).
 _PITCH_MARGIN = 1e-9
 #: Most stations of the single-point path (where numpy's per-call cost, not the arithmetic, is the time); with
 #: :data:`KEPT_CORRECTIONS` and :data:`KEPT_CELLS` it bounds what is kept per rotor and options (1.5 MB).
@@ -693,11 +693,12 @@ def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
     row.setdefault("profile", None)
     least = float(np.max(float(st.twist_reference) - st.twist))
     weight = st.weight[None]
-    zeros, floor = np.zeros((1, st.x.size)), np.full((1, st.x.size), FLOOR)
-    zeros.flags.writeable = floor.flags.writeable = False
+    floor = np.full((1, st.x.size), FLOOR)
+    floor.flags.writeable = False
     return _PointPath(stations=st, weight=weight, twist_reference=float(st.twist_reference), corrections={}, cells={},
-                      zeros=zeros, floor=floor,
-                      least_collective=least + _PITCH_MARGIN, lift_slope=float(airfoil.lift_curve_slope),
+                      floor=floor,
+                      least_collective=least + max(_PITCH_MARGIN, _PITCH_MARGIN / float(np.min(st.x))),
+                      lift_slope=float(airfoil.lift_curve_slope),
                       highest_pitch=float(np.max(st.twist - float(st.twist_reference))), least_sa16=float(np.min(st.sa16)),
                       stall=getattr(airfoil, "stall_angle", None), drag=tuple(airfoil.drag_coefficients), **row)
 
@@ -797,16 +798,15 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
         lower, upper = np.minimum(thx, lam_c), np.maximum(thx, lam_c)
         np.maximum(lam, lower, out=lam)
     else:
-        lower, upper = p.zeros, thx  # rtsafe's one-group path leaves them as they are
+        lower, upper = p.floor, thx  # λ ≥ FLOOR in the bracket (θx ≥ 1e-9 and the root ≈ θx inboard, above it)
     np.minimum(lam, upper, out=lam)  # rtsafe starts inside the bracket
-    neg_k, sa8_half_pi, floor = p.neg_k, p.sa8_half_pi, p.floor
-    m, q, e, angle, sine = work["m"], work["q"], work["e"], work["A"], work["sinA"]
+    neg_k, sa8_half_pi = p.neg_k, p.sa8_half_pi
+    q, e, angle, sine = work["q"], work["e"], work["A"], work["sinA"]
     t, u, v, w, y, balance, slope = (work["t"], work["u"], work["v"], work["w"], work["y"], work["balance"],
                                      work["slope"])
 
     def gap(lam):  # (π/2)(Fλ(λ − λ_c) + σaλ/8 − B), the annulus balance (2.5.37) over σx/2, and its slope
-        np.maximum(lam, floor, out=m)  # |λ| floored, λ ≥ 0 in the bracket
-        np.divide(neg_k, m, q)  # −f
+        np.divide(neg_k, lam, q)  # −f, λ ≥ FLOOR in the bracket, as combined_loss floors it
         np.exp(q, e)
         np.arccos(e, angle)  # F = (2/π)A, §2.4
         np.sin(angle, sine)
@@ -814,7 +814,7 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
             np.multiply(e, q, t)
             lam_i = np.subtract(lam, lam_c, w)
             np.multiply(t, lam_i, t)
-        else:  # e^{−f}(−f)λ = e^{−f} neg_k (λ above the floor; the slope only, otherwise)
+        else:  # e^{−f}(−f)λ = e^{−f} neg_k
             lam_i = lam
             np.multiply(e, neg_k, t)
         np.divide(t, sine, t)  # A'λ(λ − λ_c), A' = e^{−f}(−f)/(λ sin A)

@@ -307,7 +307,9 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
     no per-element convergence flags; the bracket's ends kept as one (2, …) array narrowed by one masked copy; the
     step that the convergence test measures is the Newton step |g/g'| itself where no element bisected
     (|x_new − x| otherwise); the two reasons to bisect tested in one comparison, the step leaving the bracket as
-    (lower − x_new)(upper − x_new) > 0 (Numerical Recipes' product test).
+    (lower − x_new)(upper − x_new) > 0 (Numerical Recipes' product test), and only when the Newton step is not
+    already within ``xtol`` everywhere: the last step is taken as it is (it is the group's answer, within ``xtol``
+    of an iterate inside the bracket).
     """
     shape = x.shape
     ends = np.empty((2, *shape))  # lower, upper: returned as the bracket
@@ -328,6 +330,9 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
         gap /= slope  # Newton step ...
         new = np.subtract(x, gap, spare)
         step = np.abs(gap, fresh)
+        if np.count_nonzero(np.less_equal(step, tol, below)) == step.size:  # every step within it (NaN is not)
+            x, done = new, True  # taken as it is, as rtsafe takes a step within xtol
+            break
         older *= half
         np.maximum(older, tol, out=older)
         np.subtract(step, older, firsts)  # > 0: does not halve in two steps (and is above xtol)
@@ -339,10 +344,10 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
             middle *= 0.5
             np.copyto(new, middle, where=leaves)
             np.abs(np.subtract(new, x, step), step)
+            done = np.count_nonzero(np.less_equal(step, tol, below)) == step.size  # bisected within xtol
         old, older, fresh = step, old, older
         x, spare = new, x
-        if np.count_nonzero(np.less_equal(step, tol, below)) == step.size:  # every step within it (NaN is not)
-            done = True
+        if done:
             break
     _give_back(shape, scratch)
     converged = np.empty(shape, dtype=bool)
