@@ -645,6 +645,7 @@ class _PointPath:
     half_sigma_x2_a: np.ndarray  # σx²a/2: dC_T/dx = (σx²a/2)α
     sa8_half_pi: np.ndarray  # (π/2)σa/8
     profile: np.ndarray | None  # (σ/2)C_d x³ of a constant C_d (d1 = d2 = 0), else None
+    profile_power: float | None  # its integral, C_P0
     lift_slope: float
     highest_pitch: float  # max(twist − twist(0.75)): θ ≤ θ_0.75 + highest_pitch at every station [rad]
     corrections: dict  # (j, i) → the start's correction at θ_j and λ_c,i, see _correction
@@ -691,6 +692,7 @@ def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
     for array in row.values():
         array.flags.writeable = False
     row.setdefault("profile", None)
+    row["profile_power"] = None if row["profile"] is None else float(row["profile"][0] @ st.weight)
     least = float(np.max(float(st.twist_reference) - st.twist))
     weight = st.weight[None]
     floor = np.full((1, st.x.size), FLOOR)
@@ -844,8 +846,8 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
         return None
     lam, theta, converged, iterations = _solve_point(p, collective, lam_c, tolerance, max_iterations)
     n = lam.shape[1]
-    block = np.empty((7, n))  # φ, α, then the five rows integrated in one product
-    phi, alpha, dct, dcq, dcpi, dcq0, lam_x = block.reshape(7, 1, n)  # (1, n) views
+    block = np.empty((7, n))  # φ, α, then the rows integrated in one product
+    phi, alpha, dcq0, dct, dcq, dcpi, lam_x = block.reshape(7, 1, n)  # (1, n) views
     np.divide(lam, p.x, phi)  # small-angle inflow angle, §2.5
     np.subtract(theta, phi, alpha)
     np.multiply(p.half_sigma_x2_a, alpha, dct)  # dC_T/dx = (σ/2) C_l x², C_l = aα, Eqs. (2.1.4), (2.5.35)
@@ -855,16 +857,20 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
         cd = d0 + d1 * alpha + d2 * (alpha * alpha)  # Eq. (2.1.6)
         np.multiply(p.half_sigma_x3, cd, dcq0)  # (σ/2) C_d x³
     else:
-        np.copyto(dcq0, p.profile)
-    np.multiply(dct, lam, dcq)
-    dcq += dcq0  # dC_Q/dx = (σ/2)(φ C_l + C_d) x³, §2.5
-    if lam_c != 0.0:
+        dcq0 = p.profile
+    if lam_c != 0.0:  # dC_Q/dx = (σ/2)(φ C_l + C_d) x³ = λ dC_T/dx + (σ/2) C_d x³, §2.5
+        np.multiply(dct, lam, dcq)
+        dcq += dcq0
         np.subtract(lam, lam_c, dcpi)
-        dcpi *= dct
+        dcpi *= dct  # λ_i dC_T/dx
     else:
-        np.multiply(lam, dct, dcpi)  # λ_i dC_T/dx
+        np.multiply(lam, dct, dcpi)  # λ_i dC_T/dx = λ dC_T/dx in hover
+        np.add(dcpi, dcq0, dcq)
     np.multiply(lam, p.x, lam_x)
-    ct_, cq_, cpi_, cp0_, lam_x_ = (block[2:] @ p.stations.weight).tolist()
+    if p.profile is None:
+        cp0_, ct_, cq_, cpi_, lam_x_ = (block[2:] @ p.stations.weight).tolist()
+    else:  # a constant C_d's profile power is the rotor's
+        (ct_, cq_, cpi_, lam_x_), cp0_ = (block[3:] @ p.stations.weight).tolist(), p.profile_power
     # α = θ − λ/x ≤ θ ≤ θ_0.75 + highest_pitch: no station can stall below that
     stalled = None
     if p.stall is not None and collective + p.highest_pitch >= p.stall - 1e-12:
