@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 import threading
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Literal, get_args
 
 import numpy as np
@@ -642,22 +642,37 @@ class _PointPath:
     sa8: np.ndarray
     half_sigma_x2: np.ndarray
     half_sigma_x3: np.ndarray
-    corrections: dict  # integer j → the hover tip-loss correction at collective j·CORRECTION_STEP, see _correction
-    least_collective: float  # above it θ(x)x > 0 at every station [rad]
+    half_sigma_x2_a: np.ndarray  # σx²a/2: dC_T/dx = (σx²a/2)α
+    sa8_half_pi: np.ndarray  # (π/2)σa/8
+    profile: np.ndarray | None  # (σ/2)C_d x³ of a constant C_d (d1 = d2 = 0), else None
+    profile_power: float | None  # its integral, C_P0
+    lift_slope: float
+    highest_pitch: float  # max(twist − twist(0.75)): θ ≤ θ_0.75 + highest_pitch at every station [rad]
+    corrections: dict  # (j, i) → the start's correction at θ_j and λ_c,i, see _correction
+    cells: dict  # (j, i or None) → the corrections at a cell's corners, see _start_cell
+    floor: np.ndarray  # (1, n) of FLOOR, read-only: the lower end of the bracket in hover
+    least_collective: float  # above it θ(x)x > 1e-9 at every station [rad]
     least_sa16: float  # min σa/16: C ≥ σa/32 > 0 at every F in [0, 1] while λ_c is below it [-]
     stall: float | None
     drag: tuple
 
 
-#: Margin [rad] by which a collective must clear :attr:`_PointPath.least_collective` for the fast path.
+#: Margin [rad] by which a collective must clear the least one that pitches every station up, for the fast path
+#: (divided by the innermost station's x, so that θx > 1e-9 at every station).
 _PITCH_MARGIN = 1e-9
 #: Most stations of the single-point path (where numpy's per-call cost, not the arithmetic, is the time); with
-#: :data:`KEPT_CORRECTIONS` it bounds the corrections kept per rotor and options to 128 × 500 floats (512 KB).
+#: :data:`KEPT_CORRECTIONS` and :data:`KEPT_CELLS` it bounds what is kept per rotor and options (1.5 MB).
 POINT_STATIONS = 500
 #: Spacing [rad] of the collectives at which the single-point start's tip-loss correction is kept (0.5°).
 CORRECTION_STEP = float(np.radians(0.5))
+#: Spacing of the climb inflow ratios λ_c at which the single-point start's correction is kept [-] (0.5 m/s at a
+#: tip speed of 200 m/s).
+CLIMB_CORRECTION_STEP = 0.0025
 #: Corrections kept per rotor and options (each n floats); one outside them is computed and not kept.
 KEPT_CORRECTIONS = 128
+#: Cells of corrections kept per rotor and options (each 2n or 4n floats): with KEPT_CORRECTIONS, at most
+#: 128 n + 64 × 4n floats, 1.5 MB at 500 stations and 150 KB at 50.
+KEPT_CELLS = 64
 
 
 def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
@@ -669,13 +684,24 @@ def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
         return None
     row = {name: np.array(value)[None] for name, value in dict(
         x=st.x, x_squared=st.x * st.x, x4=4.0 * st.x, sigma=st.sigma, twist=st.twist, neg_k=-st.k_tip, sa16=st.sa16, sa16_squared=st.sa16_squared,
-        sa8=st.sa8, half_sigma_x2=st.half_sigma_x2, half_sigma_x3=st.half_sigma_x3).items()}
+        sa8=st.sa8, half_sigma_x2=st.half_sigma_x2, half_sigma_x3=st.half_sigma_x3,
+        half_sigma_x2_a=st.half_sigma_x2 * airfoil.lift_curve_slope, sa8_half_pi=st.sa8 * (0.5 * np.pi)).items()}
+    d0, d1, d2 = airfoil.drag_coefficients
+    if d1 == 0.0 and d2 == 0.0:
+        row["profile"] = st.half_sigma_x3[None] * d0
     for array in row.values():
         array.flags.writeable = False
+    row.setdefault("profile", None)
+    row["profile_power"] = None if row["profile"] is None else float(row["profile"][0] @ st.weight)
     least = float(np.max(float(st.twist_reference) - st.twist))
     weight = st.weight[None]
-    return _PointPath(stations=st, weight=weight, twist_reference=float(st.twist_reference), corrections={},
-                      least_collective=least + _PITCH_MARGIN, least_sa16=float(np.min(st.sa16)),
+    floor = np.full((1, st.x.size), FLOOR)
+    floor.flags.writeable = False
+    return _PointPath(stations=st, weight=weight, twist_reference=float(st.twist_reference), corrections={}, cells={},
+                      floor=floor,
+                      least_collective=least + max(_PITCH_MARGIN, _PITCH_MARGIN / float(np.min(st.x))),
+                      lift_slope=float(airfoil.lift_curve_slope),
+                      highest_pitch=float(np.max(st.twist - float(st.twist_reference))), least_sa16=float(np.min(st.sa16)),
                       stall=getattr(airfoil, "stall_angle", None), drag=tuple(airfoil.drag_coefficients), **row)
 
 
@@ -687,46 +713,66 @@ def _cached_point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | Non
     return None if path is _NO_PATH else path
 
 
-def _correction(p: _PointPath, j: int) -> np.ndarray:
-    """δ_j = λ − λ_F=1 in hover at the collective θ_j = j·CORRECTION_STEP, (1, n): what Prandtl's F adds to the
-    closed form (2.5.38) with F = 1, solved by this path itself from the F = 1 start to 1e-12 (zero where θ_j
-    pitches a station down or the solve does not converge). Kept with the rotor's fast-path constants; it depends on
-    the rotor, the options and j only (internal)."""
-    row = p.corrections.get(j)
+def _correction(p: _PointPath, j: int, i: int = 0) -> np.ndarray:
+    """δ_ji = λ − λ_F=1 at the collective θ_j = j·CORRECTION_STEP and the climb inflow ratio λ_c,i =
+    i·CLIMB_CORRECTION_STEP, (1, n): what Prandtl's F adds to the closed form (2.5.38) with F = 1, solved by this
+    path itself from the F = 1 start to 1e-12 (zero where θ_j pitches a station down, λ_c,i is beyond the path's
+    range or the solve does not converge). Kept with the rotor's fast-path constants; it depends on the rotor, the
+    options, j and i only (internal)."""
+    row = p.corrections.get((j, i))
     if row is not None:
         return row
-    collective = j * CORRECTION_STEP
+    collective, lam_c = j * CORRECTION_STEP, i * CLIMB_CORRECTION_STEP
     row = np.zeros(p.x.shape)
-    if collective > p.least_collective:
-        lam, theta, converged, _ = _solve_point(p, collective, 0.0, 1e-12, 100, corrected=False)
+    if collective > p.least_collective and lam_c <= p.least_sa16:
+        lam, theta, converged, _ = _solve_point(p, collective, lam_c, 1e-12, 100, corrected=False)
         if converged:
             b = p.sa8 * (theta * p.x)
-            np.subtract(lam, b / (np.sqrt(b + p.sa16_squared) + p.sa16), row)
+            c0 = lam_c * -0.5 + p.sa16 if i else p.sa16
+            np.subtract(lam, b / (np.sqrt(b + c0 * c0) + c0), row)
     row.flags.writeable = False
     if len(p.corrections) < KEPT_CORRECTIONS:
-        p.corrections[j] = row
+        p.corrections[(j, i)] = row
     return row
+
+
+def _start_cell(p: _PointPath, j: int, i: int | None) -> np.ndarray:
+    """The corrections at the corners of the cell [θ_j, θ_j+1] (× [λ_c,i, λ_c,i+1] in climb; i None in hover) as
+    one (2, n) or (4, n) array, so that the start interpolates them in one product; kept like them (internal)."""
+    cell = p.cells.get((j, i))
+    if cell is None:
+        corners = ((j, 0), (j + 1, 0)) if i is None else ((j, i), (j + 1, i), (j, i + 1), (j + 1, i + 1))
+        cell = np.concatenate([_correction(p, *corner) for corner in corners])
+        cell.flags.writeable = False
+        if len(p.cells) < KEPT_CELLS:
+            p.cells[(j, i)] = cell
+    return cell
 
 
 def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: float, max_iterations: int,
                  corrected: bool = True):
-    """λ of one point on the fast path: :func:`_solve_closed_form`'s iteration on (1, n) arrays, in as few array
-    operations as the checks of :func:`_point_path` allow (|λ| = λ, max(θx, 0) = θx, C > 0), which changes
-    roundings only. Returns λ, θ, converged, iterations (internal).
+    """λ of one point on the fast path: the root of the annulus balance (2.5.37) that :func:`_solve_closed_form`
+    finds, by the same safeguarded Newton iteration (rtsafe) from the same bracket, on (1, n) arrays and in as few
+    array operations as the checks of :func:`_point_path` allow (|λ| = λ, θx > 0, C > 0). Returns λ, θ, converged,
+    iterations (internal).
 
-    With A = arccos(e^{−f}), F = (2/π)A and √(1 − e^{−2f}) = sin A, so the gap λ − G(F(λ)) and its slope are::
+    The residual is the balance itself rather than the fixed-point gap λ − G(F(λ)): with A = arccos(e^{−f}),
+    F = (2/π)A, sin A = √(1 − e^{−2f}) and B = σaθx/8, the balance (σa/8)(θx − λ) = Fλ(λ − λ_c) times π/2 reads::
 
-        C = σa/16 − (λ_c/π)A,  S = √(C² + (2/π)A B),  G = B/(S + C),
-        d/dλ [λ − G] = 1 + G(G − λ_c) e^{−f}(−f) / (π S λ sin A)
+        H = λ (A(λ − λ_c) + (π/2)σa/8) − (π/2)B,
+        H' = A'λ(λ − λ_c) + A(2λ − λ_c) + (π/2)σa/8,  A'λ = e^{−f}(−f)/sin A  (§2.4)
 
-    (−f = neg_k/λ; G' = −G(G − λ_c)/(2S) from Eq. 2.5.38, F' = −(2/π)e^{−f} f/(λ sin A) from §2.4).
+    H < 0 below the root, and H' > 0 in the bracket (|A'|λ ≤ A/2, so H' ≥ A(3λ − λ_c)/2 + (π/2)σa/8 where
+    λ ≥ λ_c, and each term is positive where λ < λ_c ≤ σa/16): 16 array operations a step in climb and 13 in hover
+    instead of 25 and 20. H is quadratic in λ where the gap is nearly linear, so a point now and then takes one step
+    more; the root, and so every answer, is the same to rounding.
     """
     work = _workspace(p.x.shape)
     theta = collective + p.twist
     theta -= p.twist_reference  # θ(x) = θ_0.75 + twist(x) − twist(0.75)
     thx = np.multiply(theta, p.x)
     b = np.multiply(p.sa8, thx)  # B = σaθx/8, θx > 0
-    b_pi = np.multiply(b, 2.0 / np.pi)
+    b_half_pi = np.multiply(p.sa8_half_pi, thx)
     climb = lam_c != 0.0
     # the start: F = 1, the notes' Eq. (2.5.38)
     if climb:
@@ -738,55 +784,50 @@ def _solve_point(p: _PointPath, collective: float, lam_c: float, tolerance: floa
     np.sqrt(lam, lam)
     lam += c0
     np.divide(b, lam, lam)
-    if corrected:  # ... plus the hover tip-loss correction interpolated between the kept collectives around it
-        t = collective / CORRECTION_STEP
-        j = math.floor(t)
-        below, above = _correction(p, j), _correction(p, j + 1)
-        step = np.subtract(above, below)
-        step *= t - j
-        step += below
-        lam += step
+    if corrected:  # ... plus the tip-loss correction interpolated between the kept ones around it, in one product
+        across = collective / CORRECTION_STEP
+        j = math.floor(across)
+        f = across - j
+        if climb:
+            up = lam_c / CLIMB_CORRECTION_STEP
+            i = math.floor(up)
+            g = up - i
+            weights = ((1.0 - f) * (1.0 - g), f * (1.0 - g), (1.0 - f) * g, f * g)  # bilinear
+            lam += np.dot(weights, _start_cell(p, j, i))
+        else:
+            lam += np.dot((1.0 - f, f), _start_cell(p, j, None))
     if climb:
         lower, upper = np.minimum(thx, lam_c), np.maximum(thx, lam_c)
         np.maximum(lam, lower, out=lam)
     else:
-        lower, upper = np.zeros(thx.shape), thx.copy()
+        lower, upper = p.floor, thx  # λ ≥ FLOOR in the bracket (θx ≥ 1e-9 and the root ≈ θx inboard, above it)
     np.minimum(lam, upper, out=lam)  # rtsafe starts inside the bracket
-    sa16, sa16_squared, neg_k, lc_pi = p.sa16, p.sa16_squared, p.neg_k, -lam_c / np.pi
-    m, q, e, angle, sine = work["m"], work["q"], work["e"], work["A"], work["sinA"]
-    cw, c2w, sw, fixed, slope, gap_out, v = (work["c"], work["c2"], work["s"], work["fixed"], work["slope"],
-                                            work["gap"], work["v"])
+    neg_k, sa8_half_pi = p.neg_k, p.sa8_half_pi
+    q, e, angle, sine = work["q"], work["e"], work["A"], work["sinA"]
+    t, u, v, w, y, balance, slope = (work["t"], work["u"], work["v"], work["w"], work["y"], work["balance"],
+                                     work["slope"])
 
-    def gap(lam):  # λ − G(F(λ)) and its slope floored at 0.1, as _solve_closed_form's gap
-        np.maximum(lam, FLOOR, out=m)  # |λ| floored, λ ≥ 0 in the bracket
-        np.divide(neg_k, m, q)  # −f
+    def gap(lam):  # (π/2)(Fλ(λ − λ_c) + σaλ/8 − B), the annulus balance (2.5.37) over σx/2, and its slope
+        np.divide(neg_k, lam, q)  # −f, λ ≥ FLOOR in the bracket, as combined_loss floors it
         np.exp(q, e)
         np.arccos(e, angle)  # F = (2/π)A, §2.4
+        np.sin(angle, sine)
         if climb:
-            c = np.multiply(angle, lc_pi, cw)
-            np.add(c, sa16, c)
-            c_squared = np.multiply(c, c, c2w)
-        else:
-            c, c_squared = sa16, sa16_squared
-        s = np.multiply(angle, b_pi, sw)
-        np.add(s, c_squared, s)
-        np.sqrt(s, s)
-        np.add(s, c, fixed)
-        np.divide(b, fixed, fixed)  # G, Eq. (2.5.38), C > 0
-        if climb:
-            np.subtract(fixed, lam_c, slope)
-            np.multiply(slope, fixed, slope)
-        else:
-            np.multiply(fixed, fixed, slope)
-        np.multiply(slope, e, slope)
-        np.multiply(slope, q, slope)
-        np.multiply(s, m, v)
-        np.multiply(v, np.sin(angle, sine), v)
-        np.divide(slope, v, slope)
-        np.multiply(slope, 1.0 / np.pi, slope)
-        np.add(slope, 1.0, slope)
-        np.maximum(slope, 0.1, out=slope)
-        return np.subtract(lam, fixed, gap_out), slope
+            np.multiply(e, q, t)
+            lam_i = np.subtract(lam, lam_c, w)
+            np.multiply(t, lam_i, t)
+        else:  # e^{−f}(−f)λ = e^{−f} neg_k
+            lam_i = lam
+            np.multiply(e, neg_k, t)
+        np.divide(t, sine, t)  # A'λ(λ − λ_c), A' = e^{−f}(−f)/(λ sin A)
+        np.multiply(angle, lam, u)
+        a_lam_i = u if not climb else np.multiply(angle, lam_i, y)
+        np.add(a_lam_i, sa8_half_pi, v)  # A(λ − λ_c) + (π/2)σa/8
+        np.multiply(v, lam, balance)
+        np.subtract(balance, b_half_pi, balance)
+        np.add(t, u, slope)
+        np.add(slope, v, slope)  # A'λ(λ − λ_c) + A(2λ − λ_c) + (π/2)σa/8 > 0
+        return balance, slope
 
     root = rtsafe(gap, lam, lower, upper, xtol=tolerance, max_iterations=max_iterations, together=1)
     return root.x, theta, bool(root.converged[0, 0]), root.iterations
@@ -804,49 +845,52 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
     if not lam_c <= p.least_sa16:  # so C = σa/16 − Fλ_c/2 ≥ σa/32 > 0 whatever F
         return None
     lam, theta, converged, iterations = _solve_point(p, collective, lam_c, tolerance, max_iterations)
-    st = p.stations
-    x, w = p.x, st.weight
-    m = np.maximum(lam, FLOOR)  # F at the answer, as combined_loss computes it (λ ≥ 0)
-    np.divide(p.neg_k, m, m)
-    np.exp(m, m)
-    F = np.arccos(m, m)
-    F *= 2.0 / np.pi
-    phi = lam / x  # small-angle inflow angle, §2.5
-    alpha = theta - phi
-    cl = rotor.airfoil.lift_curve_slope * alpha  # Eq. (2.1.4)
-    d0, d1, d2 = p.drag
-    cd = d0 + d1 * alpha + d2 * (alpha * alpha)  # Eq. (2.1.6)
-    rows = np.empty((5, lam.shape[1]))  # dC_T/dx, dC_Q/dx, λ_i dC_T/dx, dC_P0/dx, λx: integrated in one product
-    dct, dcq, dcpi, dcq0, lam_x = rows[0:1], rows[1:2], rows[2:3], rows[3:4], rows[4:5]
-    np.multiply(p.half_sigma_x2, cl, dct)  # dC_T/dx = (σ/2) C_l x², Eq. (2.5.35)
-    np.multiply(p.half_sigma_x3, cd, dcq0)  # (σ/2) C_d x³
-    np.multiply(dct, lam, dcq)
-    dcq += dcq0  # dC_Q/dx = (σ/2)(φ C_l + C_d) x³, §2.5
-    lam_i = lam - lam_c if lam_c != 0.0 else lam
-    np.multiply(lam_i, dct, dcpi)
-    np.multiply(lam, x, lam_x)
-    momentum = np.multiply(F, lam)
-    momentum *= lam_i
-    momentum *= p.x4  # 4Fλ(λ − λ_c)x
-    residual_ = float(np.abs(np.subtract(dct, momentum, momentum), momentum).max())  # Eq. (2.5.37)
-    stalled = alpha > p.stall if p.stall is not None else np.zeros(lam.shape, dtype=bool)
-    mach = None
-    if conditions.speed_of_sound is not None:  # as _mach: ΩR√(x² + λ²)/a, which a plain linear airfoil ignores
-        mach = np.multiply(lam, lam)
-        mach += p.x_squared
-        np.sqrt(mach, mach)
-        mach = tip_speed * mach / conditions.speed_of_sound
-    ct_, cq_, cpi_, cp0_, lam_x_ = (rows @ w).tolist()
-    if not (converged and ct_ > 0.0 and cq_ > 0.0) or np.count_nonzero(stalled):  # a flag, error or warning: _result
+    n = lam.shape[1]
+    block = np.empty((7, n))  # φ, α, then the rows integrated in one product
+    phi, alpha, dcq0, dct, dcq, dcpi, lam_x = block.reshape(7, 1, n)  # (1, n) views
+    np.divide(lam, p.x, phi)  # small-angle inflow angle, §2.5
+    np.subtract(theta, phi, alpha)
+    np.multiply(p.half_sigma_x2_a, alpha, dct)  # dC_T/dx = (σ/2) C_l x², C_l = aα, Eqs. (2.1.4), (2.5.35)
+    cd = None
+    if p.profile is None:
+        d0, d1, d2 = p.drag
+        cd = d0 + d1 * alpha + d2 * (alpha * alpha)  # Eq. (2.1.6)
+        np.multiply(p.half_sigma_x3, cd, dcq0)  # (σ/2) C_d x³
+    else:
+        dcq0 = p.profile
+    if lam_c != 0.0:  # dC_Q/dx = (σ/2)(φ C_l + C_d) x³ = λ dC_T/dx + (σ/2) C_d x³, §2.5
+        np.multiply(dct, lam, dcq)
+        dcq += dcq0
+        np.subtract(lam, lam_c, dcpi)
+        dcpi *= dct  # λ_i dC_T/dx
+    else:
+        np.multiply(lam, dct, dcpi)  # λ_i dC_T/dx = λ dC_T/dx in hover
+        np.add(dcpi, dcq0, dcq)
+    np.multiply(lam, p.x, lam_x)
+    if p.profile is None:
+        cp0_, ct_, cq_, cpi_, lam_x_ = (block[2:] @ p.stations.weight).tolist()
+    else:  # a constant C_d's profile power is the rotor's
+        (ct_, cq_, cpi_, lam_x_), cp0_ = (block[3:] @ p.stations.weight).tolist(), p.profile_power
+    # α = θ − λ/x ≤ θ ≤ θ_0.75 + highest_pitch: no station can stall below that
+    stalled = None
+    if p.stall is not None and collective + p.highest_pitch >= p.stall - 1e-12:
+        stalled = alpha > p.stall
+        if not np.count_nonzero(stalled):
+            stalled = None
+    loads = (p, lam, theta, lam_c, tip_speed, conditions.speed_of_sound, phi, alpha, cd, dct, dcq, stalled)
+    if not (converged and ct_ > 0.0 and cq_ > 0.0) or stalled is not None:  # a flag, error or warning: _result
+        st = p.stations
+        stations_, residual_ = _point_stations(*loads)
         s = _Setup(rotor=rotor, stations=st, tip_speed=tip_speed, speed_of_sound=conditions.speed_of_sound,
                    tolerance=tolerance, max_iterations=max_iterations, tip_loss_name="prandtl")
         ct, cq, cpi, cp0 = np.array([ct_]), np.array([cq_]), np.array([cpi_]), np.array([cp0_])
-        g = _Grid(x=x, sigma=p.sigma, theta=theta, lc=None if lam_c == 0.0 else np.full(lam.shape, lam_c),
+        g = _Grid(x=p.x, sigma=p.sigma, theta=theta, lc=None if lam_c == 0.0 else np.full(lam.shape, lam_c),
                   k_tip=None, k_root=None)
-        raw = dict(collective=np.array([collective]), lam_c=np.array([lam_c]), grid=g, lam=lam, F=F, phi=phi,
-                   alpha=alpha, mach=mach, cl=cl, cd=cd, dct=dct, dcq=dcq, ct=ct, cq=cq, cpi=cpi, cp0=cp0,
-                   residual=np.array([residual_]), converged=np.array([converged]), iterations=iterations, stalled=stalled,
-                   outside=None)
+        raw = dict(collective=np.array([collective]), lam_c=np.array([lam_c]), grid=g, lam=lam,
+                   F=stations_.tip_loss_factor, phi=phi, alpha=alpha, mach=stations_.mach_number,
+                   cl=stations_.lift_coefficient, cd=stations_.drag_coefficient, dct=dct, dcq=dcq, ct=ct, cq=cq,
+                   cpi=cpi, cp0=cp0, residual=residual_, converged=np.array([converged]), iterations=iterations,
+                   stalled=stations_.stalled, outside=None)
         return _result(s, raw, conditions.air_density, on_failure)
     lam_mom = 0.5 * lam_c + math.sqrt(0.25 * lam_c * lam_c + 0.5 * ct_)  # Eq. (2.3.33) solved for λ
     cp_ideal = ct_ * lam_mom
@@ -859,21 +903,73 @@ def _bemt_point(rotor: Rotor, conditions: Conditions, collective: float, climb_r
     x0 = rotor.root_cutout
     inflow = 2.0 * lam_x_ / (1.0 - x0**2)
     values = np.array([collective, lam_c, ct_, cq_, cpi_, cpc, cp0_, cp_ideal, cp_ideal / cq_, kappa, inflow,
-                       ct_ / st.solidity, ct_ * dynamic, cq_ * dynamic * radius, cq_ * power_scale,
-                       cpi_ * power_scale, cpc * power_scale, cp0_ * power_scale, residual_])
-    one = list(values.reshape(-1, 1))  # each a (1,) view
-    stations_ = BemtStations(x=x, weight=p.weight, pitch=theta, local_solidity=p.sigma, inflow_ratio=lam,
-                             inflow_angle=phi, angle_of_attack=alpha, lift_coefficient=cl, drag_coefficient=cd,
-                             tip_loss_factor=F, dct_dx=dct, dcq_dx=dcq, stalled=stalled, mach_number=mach)
-    return BemtResult(
+                       ct_ / p.stations.solidity, ct_ * dynamic, cq_ * dynamic * radius, cq_ * power_scale,
+                       cpi_ * power_scale, cpc * power_scale, cp0_ * power_scale])
+    one = [*values.reshape(18, 1)]  # each a (1,) view
+    result = object.__new__(_PointResult)  # every field but stations and residual, which come on first use
+    result.__dict__.update(
         collective=one[0], climb_inflow_ratio=one[1], thrust_coefficient=one[2], torque_coefficient=one[3],
         power_coefficient=one[3], induced_power_coefficient=one[4], climb_power_coefficient=one[5],
         profile_power_coefficient=one[6], ideal_power_coefficient=one[7], figure_of_merit=one[8],
         induced_power_factor=one[9], inflow_ratio=one[10], ct_over_sigma=one[11], thrust=one[12], torque=one[13],
         power=one[14], induced_power=one[15], climb_power=one[16], profile_power=one[17],
-        converged=np.ones(1, dtype=bool), iterations=iterations, residual=one[18], stations=stations_,
-        solidity=st.solidity, solver="closed_form", tip_loss="prandtl", warnings=(),
+        converged=_ONE_TRUE.copy(), iterations=iterations, solidity=p.stations.solidity, solver="closed_form",
+        tip_loss="prandtl", warnings=(), _loads=loads,
     )
+    return result
+
+
+_ONE_TRUE = np.ones(1, dtype=bool)
+
+
+def _point_stations(p: _PointPath, lam, theta, lam_c: float, tip_speed: float, speed_of_sound, phi, alpha, cd,
+                    dct, dcq, stalled):
+    """The spanwise distributions and the residual of a point of the fast path, as :func:`_solve` computes them
+    (internal)."""
+    m = np.maximum(lam, FLOOR)  # F at the answer, as combined_loss computes it (λ ≥ 0)
+    np.divide(p.neg_k, m, m)
+    np.exp(m, m)
+    F = np.arccos(m, m)
+    F *= 2.0 / np.pi
+    cl = p.lift_slope * alpha  # Eq. (2.1.4)
+    if cd is None:
+        cd = np.full(lam.shape, p.drag[0])  # Eq. (2.1.6) with d1 = d2 = 0
+    lam_i = lam - lam_c if lam_c != 0.0 else lam
+    momentum = np.multiply(F, lam)
+    momentum *= lam_i
+    momentum *= p.x4  # 4Fλ(λ − λ_c)x
+    residual = np.abs(np.subtract(dct, momentum, momentum), momentum).max(axis=1)  # Eq. (2.5.37)
+    if stalled is None:
+        stalled = np.zeros(lam.shape, dtype=bool)
+    mach = None
+    if speed_of_sound is not None:  # as _mach: ΩR√(x² + λ²)/a, which a plain linear airfoil ignores
+        mach = np.multiply(lam, lam)
+        mach += p.x_squared
+        np.sqrt(mach, mach)
+        mach = tip_speed * mach / speed_of_sound
+    stations = BemtStations(x=p.x, weight=p.weight, pitch=theta, local_solidity=p.sigma, inflow_ratio=lam,
+                            inflow_angle=phi, angle_of_attack=alpha, lift_coefficient=cl, drag_coefficient=cd,
+                            tip_loss_factor=F, dct_dx=dct, dcq_dx=dcq, stalled=stalled, mach_number=mach)
+    return stations, residual
+
+
+class _PointResult(BemtResult):
+    """The :class:`BemtResult` of one point of the fast path, whose ``stations`` and ``residual`` are computed when
+    first read (most single-point callers read the totals only); otherwise a BemtResult, and one when pickled or
+    copied (internal)."""
+
+    def __getattr__(self, name):
+        loads = self.__dict__.get("_loads")
+        if loads is None or name not in ("stations", "residual"):
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        stations, residual = _point_stations(*loads)  # two threads may both compute it: the same values
+        object.__setattr__(self, "stations", stations)
+        object.__setattr__(self, "residual", residual)
+        self.__dict__.pop("_loads", None)
+        return stations if name == "stations" else residual
+
+    def __reduce__(self):
+        return BemtResult, tuple(getattr(self, f.name) for f in fields(BemtResult))
 
 
 def _operating_points(first, name, climb_rate, tip_speed):
@@ -974,10 +1070,13 @@ def bemt(
     lift curve. Totals are midpoint-rule integrals over [x0, 1]; C_P = C_Pi + C_Pc + C_P0 exactly.
 
     A single operating point (numbers for ``collective`` and ``climb_rate``) of a plain linear airfoil with Prandtl
-    tip loss and no root loss, every station pitched up, takes a path of its own: the same iteration on one row of
-    stations in fewer array operations, started from Eq. (2.5.38) plus the hover tip-loss correction interpolated
-    from collectives 0.5° apart (kept with the rotor), so it usually needs 2 steps instead of 4. Its answers agree
-    with the sweep's to rounding (1e-12 relative); its ``iterations`` are its own.
+    tip loss and no root loss, every station pitched up, takes a path of its own: rtsafe on the annulus balance
+    itself, one row of stations in few array operations, started from Eq. (2.5.38) plus the tip-loss correction
+    interpolated from collectives 0.5° apart (and, in climb, bilinearly from climb inflow ratios 0.0025 apart; kept
+    with the rotor), so it usually needs 2 steps instead of 4 (3 at some points). Its totals come from
+    one block of station rows integrated in one product; its ``stations`` and ``residual`` are computed when first
+    read (a pickled or copied result carries them). Its answers agree with the sweep's to rounding (1e-12
+    relative); its ``iterations`` are its own.
     """
     check_failure_mode(on_failure)
     conditions = as_conditions(conditions, air_density, speed_of_sound)

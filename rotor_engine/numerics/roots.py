@@ -13,6 +13,7 @@ how long its group iterates.
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
@@ -243,11 +244,14 @@ def rtsafe(fdf: Callable, x, lower, upper, *, xtol: float, max_iterations: int,
     fdf(x) returns (g(x), g'(x)) with g < 0 below the root (its arrays may be overwritten). Every evaluation
     narrows the bracket; a Newton step that leaves it, or that is not shorter than half the step two
     iterations back, is replaced by the bracket's midpoint. An element has converged when its step is no
-    longer than ``xtol`` (the longest step of its group with ``together``). ``lower`` and ``upper`` are
-    overwritten. The answer is the last step's end; ``f_x`` is not evaluated (None).
+    longer than ``xtol`` (the longest step of its group with ``together``). ``lower`` and ``upper`` may be
+    overwritten. The answer is the last step's end; ``f_x`` is not evaluated (None). A Newton step no longer than
+    ``xtol`` is always taken: an element that has converged keeps stepping until its group has, and its
+    rounding-level steps need not halve (bisecting would throw it back to the middle of its bracket).
     """
     x = np.array(x, dtype=float)
-    if x.size <= SMALL and _group_shape(x.shape, together) in ((), (1,) * x.ndim):
+    if x.size <= SMALL and (together == "all" or x.size == 1
+                            or (together is not None and x.shape[together % x.ndim] == x.size)):  # one group
         return _rtsafe_one_group(fdf, x, lower, upper, xtol, max_iterations)
     spare, middle = np.empty_like(x), np.empty_like(x)
     below, above, leaves = np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool)
@@ -263,6 +267,7 @@ def rtsafe(fdf: Callable, x, lower, upper, *, xtol: float, max_iterations: int,
         new = np.subtract(x, gap, spare)
         np.abs(gap, gap)
         older *= 0.5
+        np.maximum(older, xtol, out=older)  # a step within the tolerance is always taken
         np.less(new, lower, leaves)
         leaves |= np.greater(new, upper, below)
         leaves |= np.greater(gap, older, below)
@@ -299,34 +304,78 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
     """:func:`rtsafe` for a small array that converges as one group (a single operating point's stations).
 
     The same method with fewer array operations, which for a few dozen elements cost more than their arithmetic:
-    no per-element convergence flags, and the step that the convergence test measures is the Newton step |g/g'|
-    itself where no element bisected (|x_new − x| otherwise), so a step is taken and measured once.
+    no per-element convergence flags; the bracket's ends kept as one (2, …) array narrowed by one masked copy; the
+    step that the convergence test measures is the Newton step |g/g'| itself where no element bisected
+    (|x_new − x| otherwise); the two reasons to bisect tested in one comparison, the step leaving the bracket as
+    (lower − x_new)(upper − x_new) > 0 (Numerical Recipes' product test), and only when the Newton step is not
+    already within ``xtol`` everywhere: the last step is taken as it is (it is the group's answer, within ``xtol``
+    of an iterate inside the bracket).
     """
-    spare, fresh = np.empty_like(x), np.empty_like(x)
-    below, above, leaves = np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool), np.empty(x.shape, dtype=bool)
-    older = upper - lower  # |step| two iterations back, the bracket width to start
-    old = older.copy()
+    shape = x.shape
+    ends = np.empty((2, *shape))  # lower, upper: returned as the bracket
+    ends[0], ends[1] = lower, upper
+    scratch = _scratch(shape)
+    below, above, sides, offsets, lows, highs, tests, firsts, seconds, flags, fresh, old, older, half, zeros, tol = scratch
+    tol.fill(xtol)  # constants as arrays: a ufunc converts a Python float on every call
+    np.subtract(upper, lower, older)  # |step| two iterations back, the bracket width to start
+    np.copyto(old, older)
+    spare = np.empty_like(x)
     done = False
     iterations = 0
     for iterations in range(1, max_iterations + 1):
         gap, slope = fdf(x)
-        _narrow(gap, x, lower, upper, below, above)
+        np.signbit(gap, below)  # lower moves to x where g(x) < 0, upper elsewhere
+        np.logical_not(below, above)
+        np.copyto(ends, x, where=sides)
         gap /= slope  # Newton step ...
         new = np.subtract(x, gap, spare)
         step = np.abs(gap, fresh)
-        older *= 0.5
-        np.greater(step, older, leaves)
-        leaves |= np.less(new, lower, below)
-        leaves |= np.greater(new, upper, below)
-        if np.count_nonzero(leaves):  # ... or bisection where it leaves the bracket or does not halve in two steps
-            middle = np.add(lower, upper)
+        if np.count_nonzero(np.less_equal(step, tol, below)) == step.size:  # every step within it (NaN is not)
+            x, done = new, True  # taken as it is, as rtsafe takes a step within xtol
+            break
+        older *= half
+        np.maximum(older, tol, out=older)
+        np.subtract(step, older, firsts)  # > 0: does not halve in two steps (and is above xtol)
+        np.subtract(ends, new, offsets)
+        np.multiply(lows, highs, seconds)  # > 0: leaves the bracket
+        if np.count_nonzero(np.greater(tests, zeros, flags)):  # ... or bisection there
+            leaves = np.logical_or(flags[0], flags[1])
+            middle = np.add(ends[0], ends[1])
             middle *= 0.5
             np.copyto(new, middle, where=leaves)
             np.abs(np.subtract(new, x, step), step)
+            done = np.count_nonzero(np.less_equal(step, tol, below)) == step.size  # bisected within xtol
         old, older, fresh = step, old, older
         x, spare = new, x
-        if np.count_nonzero(np.less_equal(step, xtol, below)) == step.size:  # every step within it (NaN is not)
-            done = True
+        if done:
             break
-    return RootResult(x=x, f_x=None, residual=None, bracket=(lower, upper),
-                      converged=np.full(x.shape, done), iterations=iterations)
+    _give_back(shape, scratch)
+    converged = np.empty(shape, dtype=bool)
+    converged.fill(done)
+    return RootResult(x=x, f_x=None, residual=None, bracket=(ends[0], ends[1]), converged=converged,
+                      iterations=iterations)
+
+
+_SCRATCH = threading.local()
+
+
+def _scratch(shape) -> tuple:
+    """This thread's scratch arrays of :func:`_rtsafe_one_group` for ``shape`` (none of them is returned), with the
+    views it reads: below, above, sides, offsets, lows, highs, tests, firsts, seconds, flags, three step buffers,
+    and rows of 0.5, of 0.0 (2, …) and for xtol (internal)."""
+    kept = getattr(_SCRATCH, "by_shape", None)
+    if kept is None:
+        kept = _SCRATCH.by_shape = {}
+    arrays = kept.pop(shape, None)  # lent out: an fdf that itself calls rtsafe gets arrays of its own
+    if arrays is None:
+        sides, offsets, tests = np.empty((2, *shape), dtype=bool), np.empty((2, *shape)), np.empty((2, *shape))
+        arrays = (sides[0], sides[1], sides, offsets, offsets[0], offsets[1], tests, tests[0], tests[1],
+                  np.empty((2, *shape), dtype=bool), np.empty(shape), np.empty(shape), np.empty(shape),
+                  np.full(shape, 0.5), np.zeros((2, *shape)), np.empty(shape))
+    return arrays
+
+
+def _give_back(shape, arrays) -> None:
+    kept = _SCRATCH.by_shape
+    if len(kept) < 16:
+        kept[shape] = arrays
