@@ -410,7 +410,10 @@ def bemt(rotor: Rotor, omega: float, air_density: float, *, climb_rate, collecti
         def climbing(points):
             chosen = {"climb_rate": climb[points], **options}
             if name == "collective":
-                return bemt_solver.bemt(rotor, omega, air_density, collective=value[points], root_loss=root_loss,
+                collective = value[points]
+                if points.size == 1:  # one point as numbers: the solver's single-point path
+                    collective, chosen["climb_rate"] = float(collective[0]), float(chosen["climb_rate"][0])
+                return bemt_solver.bemt(rotor, omega, air_density, collective=collective, root_loss=root_loss,
                                         speed_of_sound=speed_of_sound, **chosen)
             return _bemt_trimmed(rotor, omega, air_density, value[points] if name == "thrust" else None,
                                  value[points] if name != "thrust" else None, root_loss,
@@ -494,7 +497,7 @@ def _merged_bemt(rotor, omega, air_density, count, parts, mirrored, speed_of_sou
         ideal["induced_power_factor"][mirrored] = np.divide(
             totals["induced_power_coefficient"][mirrored], cp_ideal, out=np.full(ct.shape, np.nan),
             where=cp_ideal > 0)
-    n = np.shape(parts[0][1].stations.x)[1] if parts else 0
+    n = np.shape(parts[0][1].stations.x)[-1] if parts else 0
     loads = {}
     for name in _LOADS:
         array = np.full((count, n), np.nan)

@@ -47,8 +47,8 @@ from rotor_engine.errors import (
 )
 from rotor_engine.inflow.momentum import dimensional_totals, momentum_inflow_ratio
 from rotor_engine.inflow.tip_loss import FLOOR, TIP_LOSS_MODELS, AnnulusTipLoss, combined_loss, root_loss_coefficient
-from rotor_engine.numerics.grids import STATION_SPACINGS as STATION_SPACINGS  # the options of bemt(), named here too
 from rotor_engine.numerics.grids import MIN_STATIONS, StationSpacing, is_count, per_rotor, station_grid
+from rotor_engine.numerics.grids import STATION_SPACINGS as STATION_SPACINGS  # the options of bemt(), named here too
 from rotor_engine.numerics.roots import illinois, rtsafe
 from rotor_engine.rotor import Rotor
 
@@ -683,8 +683,8 @@ def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
             and np.ndim(st.twist_reference) == 0 and np.min(st.k_tip) > 1e-8 and np.min(st.sa16) > 1e3 * _TINY):
         return None
     row = {name: np.array(value)[None] for name, value in dict(
-        x=st.x, x_squared=st.x * st.x, x4=4.0 * st.x, sigma=st.sigma, twist=st.twist, neg_k=-st.k_tip, sa16=st.sa16, sa16_squared=st.sa16_squared,
-        sa8=st.sa8, half_sigma_x2=st.half_sigma_x2, half_sigma_x3=st.half_sigma_x3,
+        x=st.x, x_squared=st.x * st.x, x4=4.0 * st.x, sigma=st.sigma, twist=st.twist, neg_k=-st.k_tip, sa16=st.sa16,
+        sa16_squared=st.sa16_squared, sa8=st.sa8, half_sigma_x2=st.half_sigma_x2, half_sigma_x3=st.half_sigma_x3,
         half_sigma_x2_a=st.half_sigma_x2 * airfoil.lift_curve_slope, sa8_half_pi=st.sa8 * (0.5 * np.pi)).items()}
     d0, d1, d2 = airfoil.drag_coefficients
     if d1 == 0.0 and d2 == 0.0:
@@ -701,7 +701,8 @@ def _point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
                       floor=floor,
                       least_collective=least + max(_PITCH_MARGIN, _PITCH_MARGIN / float(np.min(st.x))),
                       lift_slope=float(airfoil.lift_curve_slope),
-                      highest_pitch=float(np.max(st.twist - float(st.twist_reference))), least_sa16=float(np.min(st.sa16)),
+                      highest_pitch=float(np.max(st.twist - float(st.twist_reference))),
+                      least_sa16=float(np.min(st.sa16)),
                       stall=getattr(airfoil, "stall_angle", None), drag=tuple(airfoil.drag_coefficients), **row)
 
 
@@ -709,7 +710,8 @@ _NO_PATH = object()
 
 
 def _cached_point_path(rotor: Rotor, stations: int, spacing) -> _PointPath | None:
-    path = per_rotor(rotor, ("bemt point", stations, spacing), lambda: _point_path(rotor, stations, spacing) or _NO_PATH)
+    path = per_rotor(rotor, ("bemt point", stations, spacing),
+                     lambda: _point_path(rotor, stations, spacing) or _NO_PATH)
     return None if path is _NO_PATH else path
 
 
@@ -1081,9 +1083,11 @@ def bemt(
     check_failure_mode(on_failure)
     conditions = as_conditions(conditions, air_density, speed_of_sound)
     if (isinstance(collective, float) and isinstance(climb_rate, float | int) and type(stations) is int
-            and tip_loss == "prandtl" and not root_loss and conditions.omega is not None and math.isfinite(collective) and 0.0 <= climb_rate < math.inf
-            and MIN_STATIONS <= stations <= POINT_STATIONS and spacing in STATION_SPACINGS and type(tolerance) is float
-            and 0.0 < tolerance < math.inf and type(max_iterations) is int and max_iterations >= 1):
+            and tip_loss == "prandtl" and not root_loss and conditions.omega is not None
+            and math.isfinite(collective) and 0.0 <= climb_rate < math.inf
+            and MIN_STATIONS <= stations <= POINT_STATIONS and spacing in STATION_SPACINGS
+            and type(tolerance) is float and 0.0 < tolerance < math.inf
+            and type(max_iterations) is int and max_iterations >= 1):
         result = _bemt_point(rotor, conditions, float(collective), float(climb_rate), stations, spacing, tolerance,
                              max_iterations, on_failure)  # one point: the fast path, the same answer
         if result is not None:

@@ -315,7 +315,8 @@ def _rtsafe_one_group(fdf: Callable, x, lower, upper, xtol: float, max_iteration
     ends = np.empty((2, *shape))  # lower, upper: returned as the bracket
     ends[0], ends[1] = lower, upper
     scratch = _scratch(shape)
-    below, above, sides, offsets, lows, highs, tests, firsts, seconds, flags, fresh, old, older, half, zeros, tol = scratch
+    (below, above, sides, offsets, lows, highs, tests, firsts, seconds, flags, fresh, old, older, half, zeros,
+     tol) = scratch
     tol.fill(xtol)  # constants as arrays: a ufunc converts a Python float on every call
     np.subtract(upper, lower, older)  # |step| two iterations back, the bracket width to start
     np.copyto(old, older)

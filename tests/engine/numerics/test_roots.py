@@ -194,7 +194,7 @@ def test_rtsafe_keeps_a_converged_elements_rounding_level_steps():
     for rows in (1, 2):  # the one-group path and the general loop
         calls = []
 
-        def fdf(x):
+        def fdf(x, calls=calls):
             calls.append(1)
             noise = 1e-16 * 4.0 ** len(calls)  # growing, but far below xtol for the steps this needs
             d = x[:, :1] - 1.0
