@@ -201,10 +201,12 @@ class Screen:
         """Engine values at the computed points (scaled) → the answer's per-point field, null at invalid points (and
         where ``defined`` is false: a quantity the model leaves undefined there); any other non-finite value is
         refused with a 422 naming the output, as :func:`service.convert.per_point` does."""
+        if not self.sweep:  # one point: numbers, not arrays (this runs for every field of every answer)
+            if not self.valid[0] or (defined is not None and not np.asarray(defined).flat[0]):
+                return None
+            return convert.per_point(values, False, scale, name)
         array = np.broadcast_to(np.asarray(values, dtype=float), (self.count,))
         keep = self._kept if defined is None else self._kept & np.broadcast_to(defined, (self.count,))
-        if not self.sweep:
-            return convert.per_point(array, False, scale, name) if keep.all() else None
         if not keep.all():
             array = np.where(keep, array, 0.0)
         items = convert.per_point(array, True, scale, name)
@@ -227,6 +229,8 @@ class Screen:
 
     def labels(self, values) -> Any:
         """Engine booleans or strings at the computed points → the answer's per-point field."""
+        if not self.sweep:
+            return np.asarray(values).flat[0].item()
         return self.spread(np.broadcast_to(np.asarray(values), (self.count,)).tolist())
 
     def fields(self, result, mapping: dict[str, tuple[str, float]]) -> dict[str, Any]:

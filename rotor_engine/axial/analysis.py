@@ -101,7 +101,7 @@ def _scatter(count: int, parts, names, fill=np.nan, dtype=float) -> dict[str, np
         array = np.full(count, fill, dtype=dtype)
         for index, source in parts:
             value = take(source) if callable(take) else getattr(source, take)
-            array[index] = np.broadcast_to(np.asarray(value, dtype=dtype), index.shape)
+            array[index] = value  # a number or one value per index, cast to the array's type
         out[name] = array
     return out
 
