@@ -178,37 +178,27 @@ class BodyGuardMiddleware:
         return chunks[0] if len(chunks) == 1 else b"".join(chunks)
 
     async def _too_slow(self, scope: Scope, receive: Receive, send: Send) -> None:
-        response = problem_response(
-            Request(scope),
-            408,
-            "Request timeout",
-            f"the request body did not arrive within {self.body_timeout_seconds:g} s",
-            slug="request-timeout",
-            errors=[FieldProblem(field="body", reason=f"not received within {self.body_timeout_seconds:g} s")],
-            headers={"connection": "close"},
-        )
-        await response(scope, receive, send)
+        seconds = self.body_timeout_seconds
+        await _refuse(scope, receive, send, 408, "Request timeout",
+                      f"the request body did not arrive within {seconds:g} s", "request-timeout",
+                      f"not received within {seconds:g} s", close=True)
 
     @staticmethod
     async def _not_json(scope: Scope, receive: Receive, send: Send) -> None:
-        response = problem_response(
-            Request(scope),
-            415,
-            "Unsupported media type",
-            "send the request body as application/json",
-            slug="unsupported-media-type",
-            errors=[FieldProblem(field="body", reason="content type must be application/json")],
-        )
-        await response(scope, receive, send)
+        await _refuse(scope, receive, send, 415, "Unsupported media type", "send the request body as application/json",
+                      "unsupported-media-type", "content type must be application/json")
 
     async def _too_large(self, scope: Scope, receive: Receive, send: Send) -> None:
-        response = problem_response(
-            Request(scope),
-            413,
-            "Request body too large",
-            f"the request body exceeds {self.max_body_bytes} bytes",
-            slug="body-too-large",
-            errors=[FieldProblem(field="body", reason=f"larger than {self.max_body_bytes} bytes")],
-            headers={"connection": "close"},
-        )
-        await response(scope, receive, send)
+        limit = self.max_body_bytes
+        await _refuse(scope, receive, send, 413, "Request body too large", f"the request body exceeds {limit} bytes",
+                      "body-too-large", f"larger than {limit} bytes", close=True)
+
+
+async def _refuse(scope: Scope, receive: Receive, send: Send, status: int, title: str, detail: str, slug: str,
+                  reason: str, *, close: bool = False) -> None:
+    """Answer a request whose body the guard refuses: a problem document naming the body (and closing the
+    connection when the rest of the body is not read)."""
+    response = problem_response(Request(scope), status, title, detail, slug=slug,
+                                errors=[FieldProblem(field="body", reason=reason)],
+                                headers={"connection": "close"} if close else None)
+    await response(scope, receive, send)
